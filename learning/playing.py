@@ -46,6 +46,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from estimation.records import HapticSample, PrepRecord
 from learning.classifiers import TrainedSensing
 from learning.ecm import ECM, Walk, build_ecm
 
@@ -236,39 +237,6 @@ class RobotFactory(Protocol):
 
 
 # ---- records ----------------------------------------------------------------------------
-@dc.dataclass
-class HapticSample:
-    """One database sample: the label (rotations made), how the state was prepared, the
-    object-frame log; the true yaws are the experimenter's, for statistics only."""
-
-    book: int
-    step: int
-    action: str
-    label: str
-    prepared_by: str
-    log: dict
-    healthy: bool
-    reason: str
-    true_yaw_before: float
-    true_yaw_after: float
-    sim_seconds: float
-    wall_seconds: float
-
-
-@dc.dataclass
-class PrepRecord:
-    """A rotation the robot made while building the database."""
-
-    book: int
-    step: int
-    skill: str
-    from_label: str
-    true_yaw_before: float
-    true_yaw_after: float
-    healthy: bool
-    reason: str = ""
-
-
 @dc.dataclass
 class BookResult:
     book: int

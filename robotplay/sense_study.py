@@ -97,7 +97,7 @@ def run_sense_study(n_per_state: int, seed: int, workers: int, out: Path,
                     scenario=None) -> dict:
     from diagrams.scenario import load_scenario, scenario_to_yaml
     from estimation.discrimination import discrimination_score
-    from skills.database import rotation_errors, sensing_yaw_drift
+    from estimation.records import rotation_errors, sensing_yaw_drift
     from skills.library import get_skill, skill_names
 
     scenario = scenario or load_scenario()

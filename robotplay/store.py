@@ -30,9 +30,10 @@ from typing import Any
 
 import numpy as np
 
+from estimation.records import HapticSample, PrepRecord
 from learning.classifiers import TrainedSensing, from_arrays, to_arrays
 from learning.ecm import ECM
-from learning.playing import BookResult, HapticSample, PrepRecord, RolloutRecord
+from learning.playing import BookResult, RolloutRecord
 
 FILENAME = "experiment.sqlite"
 FORMAT = "robotplay-experiment"

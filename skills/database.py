@@ -6,7 +6,7 @@ senses again, until it has sensed all four states. The labels are the number of 
 the robot made, named by :data:`skills.sampling.ROTATION_ORDER` — not a reading of the
 book. In ``supervisor`` mode a supervisor puts the book in each state instead.
 The true yaw before and after every skill is recorded for the experimenter's statistics
-(how much sensing disturbs the state, how well rotations work), never for the learner.
+(:mod:`estimation.records`), never for the learner.
 """
 
 import dataclasses as dc
@@ -14,44 +14,12 @@ import dataclasses as dc
 import numpy as np
 
 from diagrams.scenario import Scenario
+from estimation.records import HapticSample, PrepRecord
 from skills.haptics import object_frame_log
 from skills.library import get_skill
 from skills.sampling import ROTATION_ORDER, draw_book, state_yaw
 
 SENSING = ("slide", "poke", "press")
-
-
-@dc.dataclass
-class HapticSample:
-    """One sensing run: its label, how the state was prepared, the object-frame log."""
-
-    book: int
-    action: str
-    label: str
-    prepared_by: str
-    log: dict
-    healthy: bool
-    reason: str
-    true_yaw_before: float
-    true_yaw_after: float
-    sim_seconds: float
-    wall_seconds: float
-
-
-@dc.dataclass
-class PrepRecord:
-    """One preparation (rotation) the robot made, with the experimenter's yaw change."""
-
-    book: int
-    skill: str
-    from_label: str
-    true_yaw_before: float
-    true_yaw_after: float
-    healthy: bool
-
-
-def _yaw_diff(a: float, b: float) -> float:
-    return float((b - a + 180.0) % 360.0 - 180.0)
 
 
 def collect_book(scenario: Scenario, book_index: int, seed_seq: np.random.SeedSequence,
@@ -74,8 +42,8 @@ def collect_book(scenario: Scenario, book_index: int, seed_seq: np.random.SeedSe
             if mode == "robot":
                 before = world.book_yaw_deg()
                 res = get_skill("rotate_90").run(world)
-                preps.append(PrepRecord(book_index, "rotate_90", states[k - 1], before,
-                                        world.book_yaw_deg(), res.healthy))
+                preps.append(PrepRecord(book_index, k, "rotate_90", states[k - 1], before,
+                                        world.book_yaw_deg(), res.healthy, res.reason))
             else:
                 world.set_book_pose(s.book_placement.x, s.book_placement.y,
                                     state_yaw(label) + rng.uniform(-5.0, 5.0))
@@ -83,17 +51,7 @@ def collect_book(scenario: Scenario, book_index: int, seed_seq: np.random.SeedSe
             before = world.book_yaw_deg()
             res = get_skill(action).run(world)
             samples.append(HapticSample(
-                book_index, action, label, mode if k else "supervisor",
+                book_index, k, action, label, mode if k else "supervisor",
                 object_frame_log(res.log, res.object_pose), res.healthy, res.reason, before,
                 world.book_yaw_deg(), res.duration, res.wall_seconds))
     return samples, preps
-
-
-def sensing_yaw_drift(samples) -> np.ndarray:
-    """|yaw change| (deg) caused by each sensing run (experimenter's statistic)."""
-    return np.array([abs(_yaw_diff(x.true_yaw_before, x.true_yaw_after)) for x in samples])
-
-
-def rotation_errors(preps, step: float = 90.0) -> np.ndarray:
-    """Signed error (deg) of each rotation against its target step."""
-    return np.array([_yaw_diff(p.true_yaw_before + step, p.true_yaw_after) for p in preps])

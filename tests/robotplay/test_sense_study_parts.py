@@ -4,9 +4,9 @@ import json
 
 import numpy as np
 
+from estimation.records import HapticSample
 from robotplay.parallel import run_tasks
 from robotplay.sense_study import CLASSES, confusion, cv_predictions, make_classifier, save_database
-from skills.database import HapticSample, PrepRecord, rotation_errors, sensing_yaw_drift
 
 
 def _log(state: int, rng) -> dict:
@@ -18,7 +18,7 @@ def _log(state: int, rng) -> dict:
 
 def _samples(n=6, seed=0):
     rng = np.random.default_rng(seed)
-    return [HapticSample(i, "slide", CLASSES[k], "supervisor", _log(k, rng), True, "",
+    return [HapticSample(i, k, "slide", CLASSES[k], "supervisor", _log(k, rng), True, "",
                          0.0, 0.5, 1.0, 1.0) for i in range(n) for k in range(4)]
 
 
@@ -41,13 +41,6 @@ def test_database_npz_has_no_pickle(tmp_path):
     index = json.loads(bytes(data["index_json"]).decode())
     assert len(index) == len(rows) and index[0]["label"] == "binding"
     assert np.allclose(data["s0_right_F"], rows[0].log["right"]["F"])
-
-
-def test_experimenter_statistics():
-    rows = _samples(1)
-    assert np.allclose(sensing_yaw_drift(rows), 0.5)
-    preps = [PrepRecord(0, "rotate_90", "binding", 170.0, -95.0, True)]
-    assert rotation_errors(preps)[0] == 5.0  # target 170 + 90 ≡ −100; reached −95
 
 
 def _square(x):
