@@ -4,7 +4,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 OUT    ?= out
 
-.PHONY: venv demo test lint bench clean
+.PHONY: venv demo test lint bench recordings clean
 venv: $(STAMP)
 
 $(STAMP): pyproject.toml
@@ -27,6 +27,9 @@ test: $(STAMP)
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .
+
+recordings: $(STAMP)
+	$(PY) tools/record_skills.py --out $(OUT)/recordings --workers 2
 
 bench: $(STAMP)
 	for b in benchmarks/*.py; do $(PY) $$b || exit 1; done

@@ -1,0 +1,82 @@
+"""Record every shipped skill to standalone MeshCat HTML, with an index page.
+
+    .venv/bin/python tools/record_skills.py [--out out/recordings] [--seed 0] [--workers 2]
+
+Each skill runs on the same seeded random book in the ``binding`` state; ``slide`` and
+``book_grasp`` also run from ``open`` (the slide's other profile; the grasp's failure). The
+index lists what each run measured (yaw before/after, the force-measured reward) beside its
+recording. Open ``OUT/index.html`` in a browser (works offline).
+"""
+
+from __future__ import annotations
+
+import argparse
+import html
+import json
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+EXTRA_STATES = {"slide": ("open",), "book_grasp": ("open",)}
+
+
+def runs() -> list[tuple[str, str]]:
+    from skills.library import skill_names
+
+    out = []
+    for name in skill_names():
+        out += [(name, "binding")] + [(name, s) for s in EXTRA_STATES.get(name, ())]
+    return out
+
+
+def _record(name: str, state: str, seed: int, out: str) -> dict:
+    from robotplay.commands.skill import run_skill
+
+    return run_skill(name, state, seed, record=str(Path(out) / f"{name}_{state}.html"))
+
+
+def _row(r: dict) -> str:
+    cells = [r["skill"], r["kind"], r["state"], f"{r['sim_seconds']:.1f}",
+             f"{r['book_yaw_before_deg']:.1f} → {r['book_yaw_after_deg']:.1f}",
+             r["book_state_after"],
+             {True: "success", False: "failure"}.get(r.get("reward_success"), ""),
+             "" if r["healthy"] else r["reason"]]
+    link = f'<a href="{Path(r["recording"]).name}">recording</a>'
+    return "<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in cells) + \
+        f"<td>{link}</td></tr>"
+
+
+def write_index(out: Path, results: list[dict], seed: int) -> Path:
+    head = ["skill", "kind", "start state", "sim s", "yaw (deg)", "state after",
+            "reward", "problem", ""]
+    page = ("<!doctype html><meta charset='utf-8'><title>robotplay skill recordings</title>"
+            "<style>body{font-family:sans-serif}td,th{padding:2px 10px;text-align:left}"
+            "</style><h1>robotplay: one recording per skill</h1>"
+            f"<p>Randomised book of seed {seed}; made by <code>tools/record_skills.py</code>."
+            "</p><table><tr>" + "".join(f"<th>{h}</th>" for h in head) + "</tr>"
+            + "".join(_row(r) for r in results) + "</table>")
+    path = out / "index.html"
+    path.write_text(page)
+    return path
+
+
+def main(argv=None) -> int:
+    from robotplay.parallel import run_tasks
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default="out/recordings")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--workers", type=int, default=1)
+    a = ap.parse_args(argv)
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    results = run_tasks(_record, [(n, s, a.seed, str(out)) for n, s in runs()], a.workers,
+                        "recordings")
+    (out / "runs.json").write_text(json.dumps(results, indent=1))
+    print(f"wrote {len(results)} recordings; open {write_index(out, results, a.seed)}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
