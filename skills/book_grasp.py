@@ -33,13 +33,17 @@ shape of the edge that faces the robot:
    bottom face still carry the binding; a fingertip hooked 3-5 mm into a groove comes out and
    the edge drops onto the table. This is where the other states fail.
 4. **Tip up and grasp.** The left fingertips wait as a backstop 3 cm beyond the far edge (the
-   brace found it). Pushing up and in (compliant targets plus feed-forward force) rotates the
-   book about its far edge until it stands on it and touches the backstop (a guard on the left
-   wrist ends the push); the backstop's distance keeps the standing book within a few degrees
+   brace found it). Pushing first up, then in (two compliant segments along the fingertips'
+   arc about the far edge, plus feed-forward force) rotates the book about its far edge
+   without sliding it along the table, until it stands on it and touches the backstop (a
+   guard on the left wrist ends the push; a single straight push cut inside the arc, and its
+   extra inward force slid wide, heavy books 2-3 cm so they met the backstop at ~80 degrees
+   and fell back); the backstop's distance keeps the standing book within a few degrees
    of vertical, inside its tipping angle atan(thickness / width), so it stands on its own.
    The right hand touches the book's near cover again (guard: the book may have run ahead),
-   backs off, the left hand parks, the right hand opens, comes over the book, touches the spine
-   with its thumb from above (guard), straddles the book and pinches it 4 cm below the spine
+   backs off 5 cm (so the opening fingers clear it), the left hand parks, the right hand
+   opens, comes over the book, touches the spine with its thumb from above (guard), straddles
+   the book and pinches it 4 cm below the spine
    (fingers on one cover, thumb on the other), lifts 6 cm and holds. In a failed state these
    phases close the hand on air (the guards just time out).
 

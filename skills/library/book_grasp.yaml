@@ -23,10 +23,11 @@
 #     out and the edge falls. Everything after this only completes the grasp of a book that
 #     rests on the fingers: otherwise it closes the hand on air and the reward reads no load.
 #  4. tilt up + grasp: the left fingertips wait as a backstop 3 cm beyond the far edge (found
-#     by the brace); pushing up and in rotates the book about its far edge until it stands on
-#     it and touches the backstop (guard on the left wrist), within a few degrees of vertical
-#     for every thickness, so it then stands on its own. The right hand touches the standing
-#     book's near cover again (guard), backs off, the left hand parks, the right hand opens,
+#     by the brace); pushing up, then in (along the arc) rotates the book about its far edge,
+#     without sliding it, until it stands on it and touches the backstop (guard on the left
+#     wrist), within a few degrees of vertical for every thickness, so it then stands on its
+#     own. The right hand touches the standing book's near cover again (guard), backs off 5 cm,
+#     the left hand parks, the right hand opens,
 #     comes over the book, touches the spine with its thumb from above (guard), straddles the
 #     book and pinches it 4 cm below the spine (fingers on one cover, thumb on the other),
 #     lifts it 6 cm and holds it (logged).
@@ -169,12 +170,21 @@ phases:
 # ---- 4. tilt the book up about its far edge (up and in) until it stands on it -----------------
 # The left fingertips wait just beyond where the standing book's far cover will be: the guard
 # ends the push when the book touches them (it then stands on its own, within a few degrees of
-# vertical for every thickness).
+# vertical for every thickness). The push follows the fingertips' arc about the far edge in two
+# segments (first mostly up, then mostly in): one straight push cuts inside the arc, and its
+# extra inward force slid wide, heavy books 2-3 cm along the table, so that they met the
+# backstop at ~80 deg and fell back.
 - name: tilt_up
-  duration: 3.0
+  duration: 1.5
   arms:
-    right: {frame: start, xyz: [0.15, 0, 0.12], stiffness: [60, 60, 60, 200, 1500, 400],
-            wrench: [0, 0, 0, 2, 0, 3]}
+    right: {frame: start, xyz: [0.055, 0, 0.08], stiffness: [60, 60, 60, 200, 1500, 400],
+            wrench: [0, 0, 0, 1, 0, 3]}
+  guard: {arm: left, axis: 0, above: 0.7}
+- name: tilt_up_b
+  duration: 1.5
+  arms:
+    right: {frame: start, xyz: [0.095, 0, 0.04], stiffness: [60, 60, 60, 200, 1500, 400],
+            wrench: [0, 0, 0, 2, 0, 2]}
   guard: {arm: left, axis: 0, above: 0.7}
 - name: resync_3
   duration: 0.1
@@ -188,10 +198,11 @@ phases:
   arms:
     right: {frame: start, xyz: [0.06, 0, 0], stiffness: [60, 60, 60, 300, 1500, 1500]}
   guard: {arm: right, axis: 0, below: -0.7}
+# Back off 5 cm before opening: the opening fingers must clear the standing book.
 - name: back_off
   duration: 0.6
   arms:
-    right: {frame: start, xyz: [-0.03, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start, xyz: [-0.05, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - name: leave_backstop
   duration: 0.5
   arms:
