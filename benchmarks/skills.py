@@ -10,9 +10,16 @@ state); ``--full`` runs N = 50 for real. Saves benchmarks/results/skills.json.
 
 import argparse
 import json
+import sys
 import tempfile
 import time
 from pathlib import Path
+
+# Run as a script, this folder is sys.path[0] and this very file would shadow the skills
+# package: take the folder off the path and put the repository root on it.
+_HERE = Path(__file__).resolve().parent
+sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
+sys.path.insert(0, str(_HERE.parent))
 
 OUT = Path(__file__).with_name("results") / "skills.json"
 
