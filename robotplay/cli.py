@@ -18,6 +18,18 @@ class UserError(Exception):
     """A problem with the user's input, reported without a traceback."""
 
 
+def print_report(out: dict, as_json: bool) -> None:
+    """A command's result: one JSON line, or one aligned ``key: value`` line per field."""
+    if as_json:
+        import json
+
+        print(json.dumps(out))
+        return
+    width = max((len(k) for k in out), default=0)
+    for k, v in out.items():
+        print(f"{k:>{width}}: {v}")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="robotplay",

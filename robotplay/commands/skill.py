@@ -2,11 +2,10 @@
 
 import argparse
 import dataclasses as dc
-import json
 
 import numpy as np
 
-from robotplay.cli import UserError
+from robotplay.cli import UserError, print_report
 
 
 def add_parser(sub) -> argparse.ArgumentParser:
@@ -86,9 +85,5 @@ def run(args) -> int:
                         args.then_grasp)
     except (KeyError, ValueError) as e:
         raise UserError(str(e).strip('"')) from None
-    if args.json:
-        print(json.dumps(out))
-    else:
-        for k, v in out.items():
-            print(f"{k:>22}: {v}")
+    print_report(out, args.json)
     return 0 if out["healthy"] else 1

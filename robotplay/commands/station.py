@@ -1,12 +1,11 @@
 """``robotplay station``: a scripted bimanual motion on the station, with a summary."""
 
 import argparse
-import json
 import time
 
 import numpy as np
 
-from robotplay.cli import UserError
+from robotplay.cli import UserError, print_report
 from skills.phases import ArmTarget, Guard, Phase, Program
 
 STIFF = [60.0, 60.0, 60.0, 1500.0, 1500.0, 1500.0]
@@ -113,9 +112,5 @@ def run(args) -> int:
     if not scenario.book or set(scenario.arms) != {"left", "right"}:
         raise UserError("the station demo needs both arms and the book in the scenario")
     out = run_station(args.duration, scenario, args.record, args.press_force)
-    if args.json:
-        print(json.dumps(out))
-    else:
-        for k, v in out.items():
-            print(f"{k:>24}: {v}")
+    print_report(out, args.json)
     return 0 if out["healthy"] else 1
