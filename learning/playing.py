@@ -351,15 +351,16 @@ def _confusion(y, pred, classes) -> list[list[int]]:
 
 def train_sensing(samples: Sequence[HapticSample], config: PlayConfig,
                   make_classifier: Callable, cv_predictions: Callable,
-                  probe_arms: Callable[[str], Sequence[str]] | None = None
-                  ) -> dict[str, TrainedSensing]:
+                  probe_arms: Callable[[str], Sequence[str]] | None = None,
+                  fit_classifier: Callable | None = None) -> dict[str, TrainedSensing]:
     """One classifier per sensing action, its CV accuracy and discrimination score.
 
     ``make_classifier(arms) -> (features, estimator)`` on the action's probing arms
     (``probe_arms(action)``, default both); ``cv_predictions(clf, X, y, n_splits=, seed=,
     groups=)`` gives out-of-fold predictions with folds grouped by book (a book is never
     split between training and test, so the classifier cannot recognise the book instead of
-    its state).
+    its state). ``fit_classifier(clf, X, y, groups, seed)`` fits the final model on all
+    healthy samples (e.g. with its own hyper-parameter search; default ``clf.fit``).
     """
     from estimation.discrimination import discrimination_score
 
@@ -382,9 +383,12 @@ def train_sensing(samples: Sequence[HapticSample], config: PlayConfig,
             acc = float(np.mean(pred == y))
         else:  # too few samples to cross-validate: count it as chance
             pred, acc = y.copy(), 1.0 / len(config.states)
-        from sklearn.base import clone
+        if fit_classifier is not None:
+            model = fit_classifier(clf, X, y, books, config.seed)
+        else:
+            from sklearn.base import clone
 
-        model = clone(clf).fit(X, y)
+            model = clone(clf).fit(X, y)
         out[action] = TrainedSensing(
             action, feats, model, list(config.states), acc,
             _confusion(y, pred, config.states), len(rows), n_splits,
@@ -589,7 +593,8 @@ class _Bar:
 
 
 def play(config: PlayConfig, factory: RobotFactory, store: PlayStore, *,
-         make_classifier: Callable, cv_predictions: Callable, runner: Runner = serial_runner,
+         make_classifier: Callable, cv_predictions: Callable,
+         fit_classifier: Callable | None = None, runner: Runner = serial_runner,
          workers: int = 1, progress: bool | None = None,
          on_rollout: Callable[[RolloutRecord, ECM], None] | None = None,
          stop_after: int | None = None, record_dir: str | None = None) -> PlayOutcome:
@@ -617,7 +622,7 @@ def play(config: PlayConfig, factory: RobotFactory, store: PlayStore, *,
     if not store.has_training():
         t0 = time.perf_counter()
         trained = train_sensing(store.samples(), config, make_classifier, cv_predictions,
-                                getattr(factory, "probe_arms", None))
+                                getattr(factory, "probe_arms", None), fit_classifier)
         ecm = init_ecm(config, trained, prep)
         wall["training"] = time.perf_counter() - t0
         store.save_training(trained, ecm, wall["training"])

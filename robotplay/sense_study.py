@@ -15,12 +15,16 @@ from skills.sampling import ROTATION_ORDER, STATES
 CLASSES = list(ROTATION_ORDER)
 
 
+# Hyper-parameters of each sensing action's MMR, chosen per training set (see fit_classifier).
+PARAM_GRID = {"sigma": [0.3, 0.6, 1.0, 2.0], "C": [1.0, 10.0]}
+
+
 def make_classifier(arms=("left", "right")):
     """Features and MMR of a sensing action: two views of its probing arms' series,
-    (forces, torques) and (positions), Gaussian kernels multiplied, C = 1, sigma = 1.
+    (forces, torques) and (positions), Gaussian kernels multiplied.
 
-    (Chosen once on a supervisor-prepared 20-per-state database with book-grouped 5-fold
-    cross-validation, among 8 view layouts x sigma {0.3, 0.6, 1} x C {1, 10}.)
+    The MMR's sigma and C are chosen by :func:`fit_classifier` on each training set from
+    :data:`PARAM_GRID`; the values here (sigma 1, C 1) are only the starting point.
     """
     from estimation.features import HapticFeatures, ViewSpec
     from estimation.mmr import MMRClassifier
@@ -31,25 +35,52 @@ def make_classifier(arms=("left", "right")):
     return feats, MMRClassifier(C=1.0, kernel="gaussian", sigma=1.0, views=feats.view_slices)
 
 
+def _folds(y, groups, n_splits: int, seed: int):
+    from sklearn.model_selection import StratifiedGroupKFold, StratifiedKFold
+
+    if groups is None:
+        return StratifiedKFold(n_splits, shuffle=True, random_state=seed)
+    return StratifiedGroupKFold(n_splits, shuffle=True, random_state=seed)
+
+
+def fit_classifier(clf, X, y, groups=None, seed: int = 0, grid=None, n_splits: int = 4):
+    """``clf`` fitted on (X, y) with its hyper-parameters chosen by an inner cross-validation
+    on these data only (folds grouped by book when ``groups`` is given; grid
+    :data:`PARAM_GRID`); ties go to the first grid point. Returns the fitted estimator.
+
+    Nothing outside (X, y) is looked at, so inside :func:`cv_predictions` the test fold
+    stays unseen (nested cross-validation). With too few books per class for an inner split
+    the estimator is fitted with its own parameters.
+    """
+    from sklearn.base import clone
+    from sklearn.model_selection import GridSearchCV
+
+    y = np.asarray(y, dtype=object)
+    per_class = [len(set(groups[y == c])) if groups is not None else int(np.sum(y == c))
+                 for c in np.unique(y)]
+    k = min(n_splits, min(per_class))
+    if k < 2:
+        return clone(clf).fit(X, y)
+    search = GridSearchCV(clone(clf), grid or PARAM_GRID, cv=_folds(y, groups, k, seed))
+    search.fit(X, y, groups=groups)
+    return search.best_estimator_
+
+
 def cv_predictions(clf, X, y, n_splits: int = 5, seed: int = 0, groups=None) -> np.ndarray:
-    """Stratified k-fold out-of-fold predictions.
+    """Stratified k-fold out-of-fold predictions; each fold's model is :func:`fit_classifier`
+    on the other folds (hyper-parameters chosen without the test fold).
 
     With ``groups`` (the book of each sample) the folds never split a book between training
     and test: every book is seen in all four states, so a classifier could otherwise label a
     test sample by recognising the *book* among its training samples (each of them in another
     state) — a leak that drives an uninformative action's accuracy below chance.
     """
-    from sklearn.base import clone
-    from sklearn.model_selection import StratifiedGroupKFold, StratifiedKFold
-
+    y = np.asarray(y, dtype=object)
     pred = np.empty(len(y), dtype=object)
-    if groups is None:
-        folds = StratifiedKFold(n_splits, shuffle=True, random_state=seed).split(X, y)
-    else:
-        folds = StratifiedGroupKFold(n_splits, shuffle=True, random_state=seed).split(
-            X, y, groups)
-    for train, test in folds:
-        pred[test] = clone(clf).fit(X[train], y[train]).predict(X[test])
+    g = None if groups is None else np.asarray(groups)
+    for train, test in _folds(y, g, n_splits, seed).split(X, y, g):
+        model = fit_classifier(clf, X[train], y[train], None if g is None else g[train], seed)
+        pred[test] = model.predict(X[test])
     return pred
 
 

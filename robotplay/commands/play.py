@@ -175,13 +175,14 @@ def play_session(cfg, factory, store, out: Path, *, workers: int = 1, ray: str |
     """Run/continue the session in ``store`` and write the outputs into ``out``."""
     from learning.playing import play
     from robotplay.parallel import run_tasks
-    from robotplay.sense_study import cv_predictions, make_classifier
+    from robotplay.sense_study import cv_predictions, fit_classifier, make_classifier
 
     t0 = time.perf_counter()
     runner = functools.partial(run_tasks, ray=ray) if ray else run_tasks
     out.mkdir(parents=True, exist_ok=True)
     play(cfg, factory, store, make_classifier=make_classifier, cv_predictions=cv_predictions,
-         runner=runner, workers=workers, progress=progress, stop_after=stop_after,
+         fit_classifier=fit_classifier, runner=runner, workers=workers, progress=progress,
+         stop_after=stop_after,
          record_dir=str(out) if record else None)
     if record:
         make_recordings(cfg, factory, store, out, workers=workers, ray=ray, progress=progress)
