@@ -123,9 +123,12 @@ def _collect(scenario_yaml: str, book: int, seed_seq, mode: str):
     return collect_book(scenario_from_yaml(scenario_yaml), book, seed_seq, mode)
 
 
-def run_sense_study(n_per_state: int, seed: int, workers: int, out: Path,
+def run_sense_study(n_per_state: int | None, seed: int, workers: int, out: Path,
                     mode: str = "robot", grasp_per_state: int | None = None,
-                    scenario=None) -> dict:
+                    scenario=None, database: Path | None = None) -> dict:
+    """The study; with ``database`` (a ``haptic_database.npz`` of an earlier study) the
+    samples are read from it instead of simulated (re-analysis; ``n_per_state`` is then its
+    number of books)."""
     from diagrams.scenario import load_scenario, scenario_to_yaml
     from estimation.discrimination import discrimination_score
     from estimation.records import rotation_errors, sensing_yaw_drift
@@ -134,17 +137,25 @@ def run_sense_study(n_per_state: int, seed: int, workers: int, out: Path,
     scenario = scenario or load_scenario()
     scenario_yaml = scenario_to_yaml(scenario)
     out.mkdir(parents=True, exist_ok=True)
+    loaded = load_database(database) if database is not None else None
+    if loaded is not None:
+        n_per_state = len({x.book for x in loaded[0]})
+        mode = sorted({x.prepared_by for x in loaded[0]} - {"supervisor"}) or ["supervisor"]
+        mode = mode[0]
     grasp_per_state = n_per_state if grasp_per_state is None else grasp_per_state
     root = np.random.SeedSequence(seed)
     book_seeds = root.spawn(n_per_state)
     grasp_seeds = root.spawn(len(STATES) * grasp_per_state)
     t0 = time.perf_counter()
-    results = run_tasks(_collect, [(scenario_yaml, i, ss, mode)
-                                     for i, ss in enumerate(book_seeds)],
-                        workers, "haptic database (books)")
+    if loaded is None:
+        results = run_tasks(_collect, [(scenario_yaml, i, ss, mode)
+                                       for i, ss in enumerate(book_seeds)],
+                            workers, "haptic database (books)")
+        samples = [x for smp, _ in results for x in smp]
+        preps = [x for _, pr in results for x in pr]
+    else:
+        samples, preps = loaded
     t_db = time.perf_counter() - t0
-    samples = [x for smp, _ in results for x in smp]
-    preps = [x for _, pr in results for x in pr]
     sensing = {}
     profiles = {}
     for action in sorted({x.action for x in samples}):
@@ -175,7 +186,9 @@ def run_sense_study(n_per_state: int, seed: int, workers: int, out: Path,
     rot = rotation_errors(preps)
     study = {
         "params": {"samples_per_state": n_per_state, "seed": seed, "workers": workers,
-                   "mode": mode, "grasp_per_state": grasp_per_state},
+                   "mode": mode, "grasp_per_state": grasp_per_state,
+                   "database": None if database is None else str(database),
+                   "classifier_grid": PARAM_GRID},
         "sensing": sensing,
         "grasp_success_by_state": grasp,
         "rotation_error_deg": {
@@ -191,13 +204,14 @@ def run_sense_study(n_per_state: int, seed: int, workers: int, out: Path,
                          "total": round(time.perf_counter() - t0, 1)},
     }
     (out / "study.json").write_text(json.dumps(study, indent=2))
-    save_database(out / "haptic_database.npz", samples)
+    if loaded is None:
+        save_database(out / "haptic_database.npz", samples, preps)
     plot_study(out, profiles, sensing)
     return study
 
 
-def save_database(path: Path, samples) -> None:
-    """All samples in one npz (arrays) with a JSON index; no pickle."""
+def save_database(path: Path, samples, preps=()) -> None:
+    """All samples in one npz (arrays) with a JSON index, and the rotations made; no pickle."""
     arrays, index = {}, []
     for i, x in enumerate(samples):
         for arm, d in x.log.items():
@@ -207,7 +221,32 @@ def save_database(path: Path, samples) -> None:
         meta["arms"] = sorted(x.log)
         index.append(meta)
     arrays["index_json"] = np.frombuffer(json.dumps(index).encode(), dtype=np.uint8)
+    arrays["preps_json"] = np.frombuffer(
+        json.dumps([dc.asdict(p) for p in preps]).encode(), dtype=np.uint8)
     np.savez_compressed(path, **arrays)
+
+
+def load_database(path: Path):
+    """``(samples, preps)`` from :func:`save_database`'s npz (databases written before the
+    rotations were stored give no preps; a sample's missing ``step`` is its label's index)."""
+    from estimation.records import HapticSample, PrepRecord
+
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"haptic database not found: {path}")
+    try:
+        data = np.load(path, allow_pickle=False)
+        index = json.loads(bytes(data["index_json"]).decode())
+        preps = json.loads(bytes(data["preps_json"]).decode()) if "preps_json" in data else []
+        samples = []
+        for i, m in enumerate(index):
+            log = {a: {k: data[f"s{i}_{a}_{k}"] for k in ("t", "F", "T", "P")
+                       if f"s{i}_{a}_{k}" in data} for a in m.pop("arms")}
+            m.setdefault("step", CLASSES.index(m["label"]))
+            samples.append(HapticSample(log=log, **m))
+        return samples, [PrepRecord(**p) for p in preps]
+    except (KeyError, TypeError, ValueError, OSError) as e:
+        raise ValueError(f"{path}: not a robotplay haptic database ({e})") from None
 
 
 def plot_study(out: Path, profiles: dict, sensing: dict) -> None:
