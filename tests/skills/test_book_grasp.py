@@ -40,3 +40,16 @@ def test_grasp_fails_after_a_half_turn():
     assert not r["success"], r
     assert r["median_force_N"] < 0.5
     assert abs(r["book_z_rise_m"]) < 0.01  # the book lies on the table
+
+
+@pytest.mark.slow
+def test_grasp_lifts_a_wide_heavy_book():
+    # A single straight tilt-up push slid such a book 2-3 cm into the backstop at ~80 deg and
+    # it fell back (a failure of the first robot-mode sense study); the arc does not.
+    book = BookParams(thickness=0.0316, width=0.186, length=0.235, mass=0.728,
+                      cover_thickness=0.002, overhang=0.0045, spine_radius=0.014,
+                      mu_cover=0.356, mu_pages=0.352, mu_spine=0.394)
+    r = run_trial("binding", book, noise=(-0.0024, -0.0003, 2.68))
+    assert r["healthy"]
+    assert r["success"], r["reason"]
+    assert r["book_z_rise_m"] > 0.05
