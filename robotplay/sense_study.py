@@ -56,6 +56,7 @@ def fit_classifier(clf, X, y, groups=None, seed: int = 0, grid=None, n_splits: i
     from sklearn.model_selection import GridSearchCV
 
     y = np.asarray(y, dtype=object)
+    groups = None if groups is None else np.asarray(groups)
     per_class = [len(set(groups[y == c])) if groups is not None else int(np.sum(y == c))
                  for c in np.unique(y)]
     k = min(n_splits, min(per_class))
@@ -140,8 +141,8 @@ def run_sense_study(n_per_state: int | None, seed: int, workers: int, out: Path,
     loaded = load_database(database) if database is not None else None
     if loaded is not None:
         n_per_state = len({x.book for x in loaded[0]})
-        mode = sorted({x.prepared_by for x in loaded[0]} - {"supervisor"}) or ["supervisor"]
-        mode = mode[0]
+        robot_made = {x.prepared_by for x in loaded[0]} - {"supervisor"}
+        mode = robot_made.pop() if robot_made else "supervisor"
     grasp_per_state = n_per_state if grasp_per_state is None else grasp_per_state
     root = np.random.SeedSequence(seed)
     book_seeds = root.spawn(n_per_state)
