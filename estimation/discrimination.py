@@ -9,7 +9,7 @@ Importing this module does not load scikit-learn; cross-validation does.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -43,6 +43,17 @@ def cross_validated_accuracy(estimator, X, y, n_splits: int = 5, seed: int = 0) 
         model = clone(estimator).fit(X[train], y[train])
         correct += int(np.sum(model.predict(X[test]) == y[test]))
     return correct / y.size
+
+
+def confusion_matrix(y, pred, classes: Sequence[str]) -> list[list[int]]:
+    """Counts ``m[i][j]`` of samples of ``classes[i]`` predicted as ``classes[j]``."""
+    idx = {c: i for i, c in enumerate(classes)}
+    m = np.zeros((len(classes), len(classes)), int)
+    for a, b in zip(y, pred, strict=True):
+        if a not in idx or b not in idx:
+            raise ValueError(f"label {a if a not in idx else b!r} is not one of {list(classes)}")
+        m[idx[a], idx[b]] += 1
+    return m.tolist()
 
 
 @dataclass(frozen=True)

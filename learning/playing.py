@@ -46,6 +46,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from estimation.discrimination import confusion_matrix
 from estimation.records import HapticSample, PrepRecord
 from learning.classifiers import TrainedSensing
 from learning.ecm import ECM, Walk, build_ecm
@@ -341,14 +342,6 @@ def collect_book(factory: RobotFactory, book: int, seed: np.random.SeedSequence,
 
 
 # ---- phase 2: training ------------------------------------------------------------------
-def _confusion(y, pred, classes) -> list[list[int]]:
-    idx = {c: i for i, c in enumerate(classes)}
-    m = np.zeros((len(classes), len(classes)), int)
-    for a, b in zip(y, pred, strict=True):
-        m[idx[a], idx[b]] += 1
-    return m.tolist()
-
-
 def train_sensing(samples: Sequence[HapticSample], config: PlayConfig,
                   make_classifier: Callable, cv_predictions: Callable,
                   probe_arms: Callable[[str], Sequence[str]] | None = None,
@@ -391,7 +384,7 @@ def train_sensing(samples: Sequence[HapticSample], config: PlayConfig,
             model = clone(clf).fit(X, y)
         out[action] = TrainedSensing(
             action, feats, model, list(config.states), acc,
-            _confusion(y, pred, config.states), len(rows), n_splits,
+            confusion_matrix(y, pred, config.states), len(rows), n_splits,
             discrimination_score(acc, len(config.states), config.alpha), config.alpha, X, y)
     return out
 

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from estimation.discrimination import confusion_matrix
 from robotplay.parallel import run_tasks
 from skills.sampling import ROTATION_ORDER, STATES
 
@@ -86,34 +87,18 @@ def cv_predictions(clf, X, y, n_splits: int = 5, seed: int = 0, groups=None) -> 
 
 
 def confusion(y, pred, classes=CLASSES) -> list[list[int]]:
-    idx = {c: i for i, c in enumerate(classes)}
-    m = np.zeros((len(classes), len(classes)), int)
-    for a, b in zip(y, pred, strict=True):
-        m[idx[a], idx[b]] += 1
-    return m.tolist()
+    """Confusion matrix over the four states (rows: true, columns: predicted)."""
+    return confusion_matrix(y, pred, classes)
 
 
 def _grasp_trial(scenario_yaml: str, state: str, seed_seq) -> dict:
     from diagrams.scenario import scenario_from_yaml
-    from skills.library import get_skill
-    from skills.reward import grasp_reward
-    from skills.sampling import draw_book, state_yaw
-    from skills.world import World
+    from skills.book_grasp import run_trial
+    from skills.sampling import draw_book
 
-    scenario = scenario_from_yaml(scenario_yaml)
-    rng = np.random.default_rng(seed_seq)
-    draw = draw_book(rng)
-    s = dc.replace(scenario)
-    p = scenario.book_placement
-    s.book_placement = dc.replace(p, x=p.x + draw.dx, y=p.y + draw.dy,
-                                  yaw_deg=state_yaw(state) + draw.dyaw_deg)
-    world = World(s, draw.params)
-    z0 = world.book_pose().translation()[2]
-    res = get_skill("book_grasp").run(world)
-    rep = grasp_reward(res.log, scenario.reward)
-    return {"state": state, "success": bool(rep.success and res.healthy), "reason": rep.reason
-            if res.healthy else res.reason, "book_rise_m": float(
-                world.book_pose().translation()[2] - z0), "wall_seconds": res.wall_seconds}
+    draw = draw_book(np.random.default_rng(seed_seq))
+    return run_trial(state, draw.params, (draw.dx, draw.dy, draw.dyaw_deg),
+                     scenario_from_yaml(scenario_yaml))
 
 
 def _collect(scenario_yaml: str, book: int, seed_seq, mode: str):

@@ -66,8 +66,9 @@ import time
 
 import numpy as np
 
-# Perceptual states: the book's yaw (deg) that puts each edge towards the robot.
-STATE_YAW = {"binding": 0.0, "open": 180.0, "top": 90.0, "bottom": 270.0}
+from skills.sampling import STATES, state_yaw
+
+STATE_YAW = STATES  # book yaw (deg) of each perceptual state
 
 
 def sample_pose_noise(rng: np.random.Generator, xy_m: float = 0.01, yaw_deg: float = 5.0):
@@ -88,13 +89,11 @@ def run_trial(state: str, book_params=None, noise=(0.0, 0.0, 0.0), scenario=None
     from skills.reward import grasp_reward
     from skills.world import World
 
-    if state not in STATE_YAW:
-        raise ValueError(f"unknown state '{state}' (one of {sorted(STATE_YAW)})")
     s = scenario or load_scenario()
     p = s.book_placement
     dx, dy, dyaw = noise
     s = dc.replace(s, book_placement=dc.replace(
-        p, x=p.x + dx, y=p.y + dy, yaw_deg=p.yaw_deg + STATE_YAW[state] + dyaw))
+        p, x=p.x + dx, y=p.y + dy, yaw_deg=p.yaw_deg + state_yaw(state) + dyaw))
     wall0 = time.perf_counter()
     world = World(s, book_params)
     z0 = float(world.book_pose().translation()[2])
@@ -103,8 +102,8 @@ def run_trial(state: str, book_params=None, noise=(0.0, 0.0, 0.0), scenario=None
     rep = grasp_reward(res.log, s.reward) if res.log else None
     return {
         "state": state,
-        "success": bool(rep.success) if rep else False,
-        "reason": rep.reason if rep else (res.reason or "no log"),
+        "success": bool(rep and rep.success and res.healthy),
+        "reason": (rep.reason if rep else "no log") if res.healthy else res.reason,
         "median_force_N": round(rep.median_force_N, 3) if rep else 0.0,
         "lift_m": round(rep.lift_m, 4) if rep else 0.0,
         "held_fraction": round(rep.held_fraction, 3) if rep else 0.0,

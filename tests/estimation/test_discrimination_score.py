@@ -58,3 +58,12 @@ def test_cv_needs_enough_samples_per_class():
     X, y = np.zeros((9, 2)), np.array([0] * 6 + [1] * 3)
     with pytest.raises(ValueError, match="at least 5 samples of every class"):
         cross_validated_accuracy(DummyClassifier(), X, y, n_splits=5)
+
+
+def test_confusion_matrix_counts_true_rows_and_predicted_columns():
+    from estimation.discrimination import confusion_matrix
+
+    m = confusion_matrix(["a", "a", "b", "c"], ["a", "b", "b", "a"], ["a", "b", "c"])
+    assert m == [[1, 1, 0], [0, 1, 0], [1, 0, 0]]
+    with pytest.raises(ValueError, match="'d' is not one of"):
+        confusion_matrix(["a", "d"], ["a", "a"], ["a", "b", "c"])
