@@ -36,6 +36,8 @@ from learning.ecm import ECM
 from learning.playing import BookResult, RolloutRecord
 
 FILENAME = "experiment.sqlite"
+# PlayConfig fields that decide what the haptic database holds (--database-from checks them)
+DATABASE_FIELDS = ("samples_per_state", "db_mode", "sensing", "states", "yaw_noise_deg")
 FORMAT = "robotplay-experiment"
 VERSION = 1
 
@@ -200,6 +202,40 @@ class ExperimentStore:
                 "INSERT INTO preps VALUES (?,?,?,?,?,?,?,?)",
                 [(p.book, p.step, p.skill, p.from_label, p.true_yaw_before, p.true_yaw_after,
                   int(p.healthy), p.reason) for p in result.preps])
+
+    def copy_database(self, source: str | Path,
+                      match: tuple[str, ...] = DATABASE_FIELDS) -> dict:
+        """Copy the finished database books (samples, rotations) of the store in ``source``
+        into this new store, in one transaction; the source's config must agree on the
+        ``match`` fields. Returns the provenance (also stored as meta ``database_from``)."""
+        if self.done_books() or self.n_rollouts():
+            raise StoreError("--database-from: this store already holds data")
+        with ExperimentStore.open(source) as src:
+            mine, theirs = self.config(), src.config()
+            clash = {k: (mine.get(k), theirs.get(k)) for k in match
+                     if mine.get(k) != theirs.get(k)}
+            if clash:
+                raise StoreError(f"--database-from {source}: the database was made with other "
+                                 "settings: " + ", ".join(f"{k}={v!r} (source {w!r})"
+                                                          for k, (v, w) in clash.items()))
+            books = sorted(src.done_books())
+            if len(books) < mine["samples_per_state"]:
+                raise StoreError(f"--database-from {source}: it holds {len(books)} finished "
+                                 f"books, this session needs {mine['samples_per_state']}")
+            src_path = str(src.path)
+            src_wall = (src.get_meta("wall_seconds", {}) or {}).get("database")
+        prov = {"path": str(Path(source).resolve()), "books": len(books),
+                "source_seed": theirs.get("seed"), "database_wall_seconds": src_wall}
+        self.conn.execute("ATTACH DATABASE ? AS src", (src_path,))
+        try:
+            with self.conn:
+                for table in ("books", "samples", "preps"):
+                    self.conn.execute(f"INSERT INTO {table} SELECT * FROM src.{table}")
+                self.conn.execute("INSERT OR REPLACE INTO meta VALUES (?, ?)",
+                                  ("database_from", _dumps(prov)))
+        finally:
+            self.conn.execute("DETACH DATABASE src")
+        return prov
 
     def samples(self, action: str | None = None) -> list[HapticSample]:
         q = "SELECT * FROM samples" + (" WHERE action = ?" if action else "") + \

@@ -107,7 +107,8 @@ class SkillDriver(LeafSystem):
         if target.rpy:
             rpy = RollPitchYaw(np.deg2rad(target.rpy))
         else:
-            rpy = RollPitchYaw([0.0, 0.0, 0.0] if target.frame == "start" else [0, np.pi, 0])
+            start = target.frame in ("start", "start_object")
+            rpy = RollPitchYaw([0.0, 0.0, 0.0] if start else [0, np.pi, 0])
         if target.frame == "world":
             X = RigidTransform(rpy, target.xyz)
         elif target.frame == "object":
@@ -115,10 +116,12 @@ class SkillDriver(LeafSystem):
             yaw = robot_aligned_yaw(yaw)
             X_WO = RigidTransform(RotationMatrix.MakeZRotation(yaw), [x, y, z])
             X = X_WO @ RigidTransform(rpy, target.xyz)
-        elif target.frame == "start":
+        elif target.frame in ("start", "start_object"):
             X0 = vector_to_pose(m["cmd"][arm]["pose"])
-            X = RigidTransform(X0.rotation() @ RotationMatrix(rpy),
-                               X0.translation() + np.asarray(target.xyz))
+            d = np.asarray(target.xyz, float)
+            if target.frame == "start_object":  # the offset along the object's axes
+                d = RotationMatrix.MakeZRotation(robot_aligned_yaw(m["object"][3])) @ d
+            X = RigidTransform(X0.rotation() @ RotationMatrix(rpy), X0.translation() + d)
         else:
             raise ValueError(f"unknown reference frame '{target.frame}'")
         return pose_to_vector(X)

@@ -52,5 +52,6 @@ def run(args) -> int:
         skill=None, samples_per_state=args.samples_per_state, rollouts=args.rollouts,
         seed=args.seed, mode=args.mode, alpha=None, threshold=None, window=None,
         stop_when_learned=None, config=None, workers=args.workers, ray=None, resume=resume,
-        no_record=False, robot=args.robot, quiet=False, fake_options=None, out=str(out))
+        no_record=False, robot=args.robot, quiet=False, fake_options=None, database_from=None,
+        out=str(out))
     return play.run(ns)

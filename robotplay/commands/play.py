@@ -53,6 +53,10 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--ray", metavar="auto|local|ADDRESS", default=None,
                    help="run the parallel work on Ray (optional extra 'ray')")
     p.add_argument("--resume", action="store_true", help="continue the run stored in DIR")
+    p.add_argument("--database-from", metavar="DIR", default=None,
+                   help="start a new session with the haptic database of the session in DIR "
+                        "(same samples per state, mode, sensing actions and states); training "
+                        "and roll-outs run anew")
     p.add_argument("--no-record", action="store_true", help="skip the MeshCat recordings")
     p.add_argument("--robot", choices=["sim", "fake"], default="sim",
                    help="sim: the Drake station (default); fake: a physics-free stand-in "
@@ -133,6 +137,9 @@ def run(args) -> int:
             from robotplay.parallel import init_ray
 
             init_ray(args.ray, args.workers)  # fail before creating the store
+        if args.resume and getattr(args, "database_from", None):
+            raise UserError("--database-from starts a new session; it cannot be combined "
+                            "with --resume (the resumed session keeps its database)")
         if args.resume:
             if not (out / FILENAME).is_file():
                 raise UserError(f"--resume: {out} holds no experiment store ({FILENAME})")
@@ -148,7 +155,18 @@ def run(args) -> int:
             from learning.playing import check_skills
 
             check_skills(cfg, factory.available_skills())  # fail before creating the store
+            if getattr(args, "database_from", None):
+                ExperimentStore.open(args.database_from).close()  # fail before creating
             store = ExperimentStore.create(out, cfg.to_dict())
+            if getattr(args, "database_from", None):
+                try:
+                    prov = store.copy_database(args.database_from)
+                except StoreError:
+                    store.close()
+                    (out / FILENAME).unlink()
+                    raise
+                print(f"play: haptic database of {prov['books']} books taken from "
+                      f"{prov['path']}", flush=True)
             if args.fake_options:
                 store.set_meta("fake_options", json.loads(args.fake_options))
         robot_kind = store.get_meta("robot", args.robot)
@@ -268,7 +286,9 @@ def build_summary(cfg, store, session_seconds: float | None = None) -> dict:
         "sensing": scores,
         "preparatory_skills": list(ecm.preparatory_skills),
         "database": {"samples": len(store.sample_keys()), "books": len(store.done_books()),
-                     "mode": cfg.db_mode},
+                     "mode": cfg.db_mode,
+                     # set when the database was copied from another session (--database-from)
+                     "taken_from": store.get_meta("database_from")},
         "rollout_classification_accuracy": (
             float(np.mean([r.predicted_state == r.measured_state for r in perceived]))
             if perceived else None),

@@ -58,7 +58,7 @@ phases:
 - name: brace
   duration: 0.5
   arms:
-    left: {frame: start, xyz: [-0.004, 0, 0], stiffness: [60, 60, 60, 3000, 1500, 1500]}
+    left: {frame: start_object, xyz: [-0.004, 0, 0], stiffness: [60, 60, 60, 3000, 1500, 1500]}
 # ---- right fingertips (thumb curled away) on the table, against the robot-facing edge ----------
 - name: find_edge
   duration: 2.4
@@ -68,33 +68,33 @@ phases:
 - name: press_edge
   duration: 0.6
   arms:
-    right: {frame: start, xyz: [0, 0, -0.002], stiffness: [60, 60, 60, 0, 1500, 1500],
+    right: {frame: start_object, xyz: [0, 0, -0.002], stiffness: [60, 60, 60, 0, 1500, 1500],
             wrench: [0, 0, 0, 15, 0, 0]}
 # ---- 1. roll in place: curl fingers 1, 3 while the wrist sinks (tip height constant) ----------
 - name: roll_1
   duration: 0.6
   arms:
-    right: {frame: start, xyz: [0, 0, -0.005], hand_deg: [0, 10, 10, 60, 60, 10, 10],
+    right: {frame: start_object, xyz: [0, 0, -0.005], hand_deg: [0, 10, 10, 60, 60, 10, 10],
             stiffness: [60, 60, 60, 0, 1500, 1500], wrench: [0, 0, 0, 15, 0, 0]}
 - name: roll_2
   duration: 0.6
   arms:
-    right: {frame: start, xyz: [0, 0, -0.013], hand_deg: [0, 20, 20, 60, 60, 20, 20],
+    right: {frame: start_object, xyz: [0, 0, -0.013], hand_deg: [0, 20, 20, 60, 60, 20, 20],
             stiffness: [60, 60, 60, 0, 1500, 1500], wrench: [0, 0, 0, 15, 0, 0]}
 - name: roll_3
   duration: 0.6
   arms:
-    right: {frame: start, xyz: [0, 0, -0.022], hand_deg: [0, 30, 30, 60, 60, 30, 30],
+    right: {frame: start_object, xyz: [0, 0, -0.022], hand_deg: [0, 30, 30, 60, 60, 30, 30],
             stiffness: [60, 60, 60, 0, 1500, 1500], wrench: [0, 0, 0, 15, 0, 0]}
 - name: roll_4
   duration: 0.6
   arms:
-    right: {frame: start, xyz: [0, 0, -0.027], hand_deg: [0, 40, 40, 60, 60, 40, 40],
+    right: {frame: start_object, xyz: [0, 0, -0.027], hand_deg: [0, 40, 40, 60, 60, 40, 40],
             stiffness: [60, 60, 60, 0, 1500, 1500], wrench: [0, 0, 0, 15, 0, 0]}
 - name: roll_5
   duration: 0.4
   arms:
-    right: {frame: start, xyz: [0, 0, -0.015], hand_deg: [0, 45, 45, 60, 60, 45, 45],
+    right: {frame: start_object, xyz: [0, 0, -0.015], hand_deg: [0, 45, 45, 60, 60, 45, 45],
             stiffness: [60, 60, 60, 0, 1500, 1500], wrench: [0, 0, 0, 15, 0, 0]}
 # A guard that fires at once: the target snaps to the measured pose (x was force-controlled).
 - name: resync_1
@@ -105,16 +105,16 @@ phases:
 - name: stiffen_1
   duration: 0.3
   arms:
-    right: {frame: start, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 # ---- 2. hook (curl further, wrist still) and scoop (push in along the bottom face) -------------
 - name: hook
   duration: 1.2
   arms:
-    right: {frame: start, xyz: [0, 0, 0], hand_deg: [0, 60, 60, 60, 60, 60, 60]}
+    right: {frame: start_object, xyz: [0, 0, 0], hand_deg: [0, 60, 60, 60, 60, 60, 60]}
 - name: scoop
   duration: 1.2
   arms:
-    right: {frame: start, xyz: [0.03, 0, -0.015], stiffness: [60, 60, 60, 500, 1500, 1500]}
+    right: {frame: start_object, xyz: [0.03, 0, -0.015], stiffness: [60, 60, 60, 500, 1500, 1500]}
 - name: resync_2
   duration: 0.1
   arms:
@@ -123,29 +123,29 @@ phases:
 - name: stiffen_2
   duration: 0.3
   arms:
-    right: {frame: start, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 # ---- 3. retract test: pin the far side, pull the fingers back 12 mm --------------------------------
 - name: unbrace
   duration: 0.4
   arms:
-    left: {frame: start, xyz: [0.02, 0, 0.0]}
+    left: {frame: start_object, xyz: [0.02, 0, 0.0]}
 - name: pin_up
   duration: 0.4
   arms:
-    left: {frame: start, xyz: [0.0, 0, 0.05]}
+    left: {frame: start_object, xyz: [0.0, 0, 0.05]}
 - name: pin_over
   duration: 0.5
   arms:
-    left: {frame: start, xyz: [-0.055, 0, 0]}
+    left: {frame: start_object, xyz: [-0.055, 0, 0]}
 - name: pin
   duration: 0.6
   arms:
-    left: {frame: start, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 0],
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 0],
            wrench: [0, 0, 0, 0, 0, -8]}
 - name: retract
   duration: 0.6
   arms:
-    right: {frame: start, xyz: [-0.012, 0, 0]}
+    right: {frame: start_object, xyz: [-0.012, 0, 0]}
 - name: settle
   duration: 0.5
   arms:
@@ -158,15 +158,15 @@ phases:
 - name: unpin
   duration: 0.5
   arms:
-    left: {frame: start, xyz: [0, 0, 0.05], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {frame: start_object, xyz: [0, 0, 0.05], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - name: to_backstop
   duration: 0.7
   arms:
-    left: {frame: start, xyz: [0.065, 0.10, 0.01]}
+    left: {frame: start_object, xyz: [0.065, 0.10, 0.01]}
 - name: backstop
   duration: 0.5
   arms:
-    left: {frame: start, xyz: [0, 0, -0.04]}
+    left: {frame: start_object, xyz: [0, 0, -0.04]}
 # ---- 4. tilt the book up about its far edge (up and in) until it stands on it -----------------
 # The left fingertips wait just beyond where the standing book's far cover will be: the guard
 # ends the push when the book touches them (it then stands on its own, within a few degrees of
@@ -177,13 +177,13 @@ phases:
 - name: tilt_up
   duration: 1.5
   arms:
-    right: {frame: start, xyz: [0.055, 0, 0.08], stiffness: [60, 60, 60, 200, 1500, 400],
+    right: {frame: start_object, xyz: [0.055, 0, 0.08], stiffness: [60, 60, 60, 200, 1500, 400],
             wrench: [0, 0, 0, 1, 0, 3]}
   guard: {arm: left, axis: 0, above: 0.7}
 - name: tilt_up_b
   duration: 1.5
   arms:
-    right: {frame: start, xyz: [0.095, 0, 0.04], stiffness: [60, 60, 60, 200, 1500, 400],
+    right: {frame: start_object, xyz: [0.095, 0, 0.04], stiffness: [60, 60, 60, 200, 1500, 400],
             wrench: [0, 0, 0, 2, 0, 2]}
   guard: {arm: left, axis: 0, above: 0.7}
 - name: resync_3
@@ -196,17 +196,17 @@ phases:
 - name: find_face
   duration: 1.2
   arms:
-    right: {frame: start, xyz: [0.06, 0, 0], stiffness: [60, 60, 60, 300, 1500, 1500]}
+    right: {frame: start_object, xyz: [0.06, 0, 0], stiffness: [60, 60, 60, 300, 1500, 1500]}
   guard: {arm: right, axis: 0, below: -0.7}
 # Back off 5 cm before opening: the opening fingers must clear the standing book.
 - name: back_off
   duration: 0.6
   arms:
-    right: {frame: start, xyz: [-0.05, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start_object, xyz: [-0.05, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - name: leave_backstop
   duration: 0.5
   arms:
-    left: {frame: start, xyz: [0.04, 0.04, 0.10]}
+    left: {frame: start_object, xyz: [0.04, 0.04, 0.10]}
 - name: park_left
   duration: 0.8
   arms:
@@ -214,39 +214,39 @@ phases:
 - name: up_open
   duration: 1.4
   arms:
-    right: {frame: start, xyz: [0, 0, 0.23], hand: open}
+    right: {frame: start_object, xyz: [0, 0, 0.23], hand: open}
 # Find the top of the standing book: the (open) thumb comes down on it from above.
 - name: over_spine
   duration: 1.0
   arms:
-    right: {frame: start, xyz: [0.109, 0, 0]}
+    right: {frame: start_object, xyz: [0.109, 0, 0]}
 - name: touch_spine
   duration: 2.0
   arms:
-    right: {frame: start, xyz: [0, 0, -0.16], stiffness: [60, 60, 60, 1500, 1500, 400]}
+    right: {frame: start_object, xyz: [0, 0, -0.16], stiffness: [60, 60, 60, 1500, 1500, 400]}
   guard: {arm: right, axis: 2, above: 0.7}
 - name: clear_spine
   duration: 0.4
   arms:
-    right: {frame: start, xyz: [0, 0, 0.01], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start_object, xyz: [0, 0, 0.01], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - name: straddle
   duration: 0.6
   arms:
-    right: {frame: start, xyz: [0.0435, 0, 0]}
+    right: {frame: start_object, xyz: [0.0435, 0, 0]}
 - name: descend
   duration: 0.8
   arms:
-    right: {frame: start, xyz: [0, 0, -0.05]}
+    right: {frame: start_object, xyz: [0, 0, -0.05]}
 - name: close
   duration: 1.0
   arms:
-    right: {frame: start, xyz: [0, 0, 0], hand_deg: [0, 30, 30, 30, 30, 30, 30]}
+    right: {frame: start_object, xyz: [0, 0, 0], hand_deg: [0, 30, 30, 30, 30, 30, 30]}
 # ---- lift and hold: logged for the force-measured reward --------------------------------------
 - name: lift
   duration: 1.5
   log: true
   arms:
-    right: {frame: start, xyz: [0, 0, 0.06]}
+    right: {frame: start_object, xyz: [0, 0, 0.06]}
 - name: hold
   duration: 1.5
   log: true

@@ -84,6 +84,38 @@ def test_user_errors(model, tmp_path, capsys):
                                    "--out", str(tmp_path / "c")])
 
 
+def test_database_from_reuses_the_samples_and_runs_training_and_rollouts_anew(
+        model, tmp_path, capsys):
+    out = tmp_path / "reuse"
+    assert play_cli("--samples-per-state", 5, "--rollouts", 12, "--seed", 4,
+                    "--database-from", model, "--no-record", "--out", out) == 0
+    assert "haptic database of 5 books taken from" in capsys.readouterr().out
+    with ExperimentStore.open(model) as a, ExperimentStore.open(out) as b:
+        assert b.sample_keys() == a.sample_keys()
+        for x, y in zip(a.samples(), b.samples(), strict=True):
+            np.testing.assert_array_equal(x.log["right"]["F"], y.log["right"]["F"])
+        assert b.preps() == a.preps()
+        prov = b.get_meta("database_from")
+        assert prov["books"] == 5 and prov["source_seed"] == 1
+        assert prov["path"] == str(model.resolve())
+        assert b.n_rollouts() == 12 and b.has_training()
+        assert "database" not in b.get_meta("wall_seconds")  # nothing simulated here
+    assert json.loads((out / "summary.json").read_text())["database"]["taken_from"] == prov
+
+    def err(argv):
+        assert main(argv) == 2
+        return capsys.readouterr().err
+
+    e = err([*FAKE, "--samples-per-state", "4", "--database-from", str(model),
+             "--out", str(tmp_path / "other")])
+    assert "made with other settings: samples_per_state=4 (source 5)" in e
+    assert not (tmp_path / "other" / FILENAME).exists()  # nothing half-made is left
+    assert "does not exist" in err([*FAKE, "--database-from", str(tmp_path / "nope"),
+                                    "--out", str(tmp_path / "x")])
+    assert "cannot be combined with --resume" in err([*FAKE, "--resume", "--database-from",
+                                                      str(model), "--out", str(out)])
+
+
 def _write(path: Path, text: str) -> Path:
     path.write_text(text)
     return path
