@@ -15,7 +15,8 @@ def test_book_grasp_is_a_data_skill_on_camera_and_forces():
     s = get_skill("book_grasp")
     assert s.kind == "complex" and s.produces_grasp and not s.requires_grasp
     frames = {t.frame for ph in s.phases for t in ph.arms.values()}
-    assert frames <= {"object", "start"}  # camera's object frame and relative moves only
+    # camera's object frame and relative moves along the book's axes only
+    assert frames == {"object", "start_object"}
     logged = [ph.name for ph in s.phases if ph.log]
     assert logged == ["lift", "hold"]
     assert any(ph.guard is not None for ph in s.phases)
@@ -50,6 +51,21 @@ def test_grasp_lifts_a_wide_heavy_book():
                       cover_thickness=0.002, overhang=0.0045, spine_radius=0.014,
                       mu_cover=0.356, mu_pages=0.352, mu_spine=0.394)
     r = run_trial("binding", book, noise=(-0.0024, -0.0003, 2.68))
+    assert r["healthy"]
+    assert r["success"], r["reason"]
+    assert r["book_z_rise_m"] > 0.05
+
+
+# A thin, light book lying 4 degrees off (play session seed 0, roll-out 45): with relative
+# moves along world axes it toppled over the backstop; along the book's axes it is lifted.
+BOOK_45 = BookParams(width=0.1678, length=0.2201, thickness=0.02232, cover_thickness=0.00213,
+                     overhang=0.00487, spine_radius=0.01015, mass=0.4678, mu_cover=0.3808,
+                     mu_pages=0.3388, mu_spine=0.4738)
+
+
+@pytest.mark.slow
+def test_grasp_lifts_a_book_lying_a_few_degrees_off():
+    r = run_trial("binding", BOOK_45, noise=(0.006, -0.002, 4.0))
     assert r["healthy"]
     assert r["success"], r["reason"]
     assert r["book_z_rise_m"] > 0.05
