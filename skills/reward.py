@@ -32,7 +32,8 @@ def _arm_log(log: dict, arm: str) -> dict:
 
 
 def grasp_reward(log: dict, th: RewardThresholds) -> RewardReport:
-    """Success when the hand is lifted by ``min_lift_m`` and the wrist reads a load."""
+    """Success when the hand is lifted by ``min_lift_m`` and the wrist reads a load of a held
+    object (between ``min_force_N`` and ``max_force_N``)."""
     d = _arm_log(log, th.arm)
     t, F, P = np.asarray(d["t"]), np.asarray(d["F"]), np.asarray(d["P"])
     if len(t) < 2:
@@ -40,10 +41,14 @@ def grasp_reward(log: dict, th: RewardThresholds) -> RewardReport:
     window = t >= t[-1] - th.hold_seconds
     force = np.linalg.norm(F[window], axis=1)
     lift = float(np.median(P[window, 2]) - P[0, 2])
-    frac = float(np.mean(force > th.min_force_N))
+    frac = float(np.mean((force > th.min_force_N) & (force < th.max_force_N)))
     med = float(np.median(force))
     if lift < th.min_lift_m:
         return RewardReport(False, med, lift, frac, f"hand lifted {lift:.3f} m < {th.min_lift_m}")
+    if frac < th.min_fraction and med >= th.max_force_N:
+        return RewardReport(False, med, lift, frac,
+                            f"load {med:.0f} N above {th.max_force_N} N: the hand is jammed, "
+                            f"not holding an object")
     if frac < th.min_fraction:
         return RewardReport(False, med, lift, frac,
                             f"load above {th.min_force_N} N in {frac:.0%} of the hold")

@@ -58,6 +58,15 @@ def test_force_direction_does_not_matter():
     assert grasp_reward(log(force=(3.0, -2.0, 3.0)), TH).success
 
 
+def test_a_jammed_hand_is_not_holding():
+    # Roll-out 36 of the first paper-scale session: after the grasp had pushed the book along
+    # the table, the lifted hand read 242 N (mostly horizontal) while the book lay flat.
+    r = grasp_reward(log(force=(-191.3, -139.2, -46.7)), TH)
+    assert not r.success and "jammed" in r.reason
+    assert r.held_fraction == 0.0 and r.median_force_N == pytest.approx(241.2, abs=0.1)
+    assert grasp_reward(log(force=(0, 0, 7.8)), TH).success  # the heaviest book, 0.8 kg
+
+
 def test_thresholds_come_from_the_scenario():
     assert not grasp_reward(log(), dc.replace(TH, min_force_N=6.0)).success
     assert not grasp_reward(log(lift=0.06), dc.replace(TH, min_lift_m=0.08)).success
