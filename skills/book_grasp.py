@@ -50,10 +50,15 @@ shape of the edge that faces the robot:
 Reward: :func:`skills.reward.grasp_reward` on the logged ``lift`` + ``hold`` phases: the wrist
 reads the book's weight while the hand is 6 cm higher (the scenario's ``RewardThresholds``).
 
-Known limits: the roll relies on friction (tip/spine) against the book's weight, so heavy
-books raise less; all relative motions are start-frame offsets in world axes, so yaw noise of
-a few degrees shifts them slightly relative to the book; the skill takes about 32 s of
-simulated time.
+All relative motions are offsets along the book's own axes (frame ``start_object``: the
+camera's yaw, reduced modulo 90 degrees). With offsets along world axes a book lying 4-5
+degrees off was pushed slightly askew: thin ones toppled over the backstop, thick ones slipped
+out of the pinch (play session seed 0, roll-outs 45 and 48).
+
+Known limits: the roll relies on friction (tip/spine) against the book's weight, so thick,
+heavy books (t ~ 0.04 m, m ~ 0.65 kg) can end with the tips too shallow under the binding
+and drop when the brace lets go (roll-outs 30, 31 of that session); the skill takes about
+32 s of simulated time.
 
 :func:`run_trial` sets up one book in a state (with pose noise), runs the skill and returns
 the force-measured reward plus the experimenter's ground truth (for tests and benchmarks only).

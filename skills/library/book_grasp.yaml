@@ -3,7 +3,8 @@
 # edge by in-hand rolling, tips the book up onto its far edge and grasps it from above.
 # It uses only the camera's object frame (the robot-facing edge is its -x side, whichever edge
 # it is) and measured forces (guards); it never reads which edge is the binding.
-# Full explanation: skills/book_grasp.py.
+# Relative moves (frame start_object) are offsets along the book's own axes, so a book lying
+# a few degrees off is still pushed along its edges. Full explanation: skills/book_grasp.py.
 #
 # Why it works only at the binding (contact physics, not a lookup):
 #  1. roll: the right fingertips (1 and 3; 12 mm spheres) are held on the table, stiff in z,
