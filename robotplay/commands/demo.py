@@ -17,8 +17,8 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--out", default="out/demo", help="output folder (default out/demo)")
     p.add_argument("--samples-per-state", type=int, default=2, metavar="N",
                    help="database samples per sensing action and state (default 2)")
-    p.add_argument("--rollouts", type=int, default=6, metavar="R",
-                   help="roll-outs (default 6)")
+    p.add_argument("--rollouts", type=int, default=10, metavar="R",
+                   help="roll-outs (default 10)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--mode", choices=["robot", "supervisor"], default="supervisor",
                    help="who prepares the database states (default: supervisor, faster)")
