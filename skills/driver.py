@@ -23,6 +23,10 @@ def _slerp(q0: np.ndarray, q1: np.ndarray, s: float) -> np.ndarray:
     return q / np.linalg.norm(q)
 
 
+# Frames whose targets are offsets from the arm's target when the phase starts.
+RELATIVE_FRAMES = ("start", "start_object")
+
+
 def robot_aligned_yaw(yaw: float) -> float:
     """The object frame skills use: the camera's yaw reduced modulo 90° to [−45°, 45°).
 
@@ -107,8 +111,8 @@ class SkillDriver(LeafSystem):
         if target.rpy:
             rpy = RollPitchYaw(np.deg2rad(target.rpy))
         else:
-            start = target.frame in ("start", "start_object")
-            rpy = RollPitchYaw([0.0, 0.0, 0.0] if start else [0, np.pi, 0])
+            relative = target.frame in RELATIVE_FRAMES
+            rpy = RollPitchYaw([0.0, 0.0, 0.0] if relative else [0, np.pi, 0])
         if target.frame == "world":
             X = RigidTransform(rpy, target.xyz)
         elif target.frame == "object":
@@ -116,7 +120,7 @@ class SkillDriver(LeafSystem):
             yaw = robot_aligned_yaw(yaw)
             X_WO = RigidTransform(RotationMatrix.MakeZRotation(yaw), [x, y, z])
             X = X_WO @ RigidTransform(rpy, target.xyz)
-        elif target.frame in ("start", "start_object"):
+        elif target.frame in RELATIVE_FRAMES:
             X0 = vector_to_pose(m["cmd"][arm]["pose"])
             d = np.asarray(target.xyz, float)
             if target.frame == "start_object":  # the offset along the object's axes
