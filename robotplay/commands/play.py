@@ -137,7 +137,7 @@ def run(args) -> int:
             from robotplay.parallel import init_ray
 
             init_ray(args.ray, args.workers)  # fail before creating the store
-        if args.resume and getattr(args, "database_from", None):
+        if args.resume and args.database_from:
             raise UserError("--database-from starts a new session; it cannot be combined "
                             "with --resume (the resumed session keeps its database)")
         if args.resume:
@@ -155,11 +155,9 @@ def run(args) -> int:
             from learning.playing import check_skills
 
             check_skills(cfg, factory.available_skills())  # fail before creating the store
-            if getattr(args, "database_from", None):
-                ExperimentStore.open(args.database_from).close()  # fail before creating
             store = ExperimentStore.create(out, cfg.to_dict())
-            if getattr(args, "database_from", None):
-                try:
+            if args.database_from:
+                try:  # a missing or mismatching source leaves no half-made store behind
                     prov = store.copy_database(args.database_from)
                 except StoreError:
                     store.close()
