@@ -22,7 +22,7 @@ sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 sys.path.insert(0, str(_HERE.parent))
 
 from skills.book_grasp import run_trial  # noqa: E402
-from skills.sampling import draw_book  # noqa: E402
+from skills.sampling import draw_object  # noqa: E402
 from tasks import load_task  # noqa: E402
 
 OUT = Path(__file__).with_name("results") / "grasp.json"
@@ -41,7 +41,7 @@ def main(argv=None) -> dict:
     for s in states:
         task.state(s)  # unknown states fail here, naming the known ones
     rng = np.random.default_rng(a.seed)
-    books = [draw_book(rng, task) for _ in range(a.n)]
+    books = [draw_object(rng, task) for _ in range(a.n)]
     trials = []
     t0 = time.perf_counter()
     for i, draw in enumerate(books):

@@ -49,13 +49,13 @@ def run_trial(skill_name: str, state_yaw: float, rng: np.random.Generator) -> di
     y = float(rng.uniform(-0.01, 0.01))
     yaw = state_yaw + float(rng.uniform(-5.0, 5.0))
     scenario = load_scenario()
-    scenario.book_placement = dc.replace(scenario.book_placement, x=x, y=y, yaw_deg=yaw)
+    scenario.object_placement = dc.replace(scenario.object_placement, x=x, y=y, yaw_deg=yaw)
     wall0 = time.perf_counter()
     world = World(scenario, params)
-    X0 = world.book_pose()
-    y0 = world.book_yaw_deg()
+    X0 = world.object_pose()
+    y0 = world.object_yaw_deg()
     result = get_skill(skill_name).run(world)
-    X1 = world.book_pose()
+    X1 = world.object_pose()
     R = X1.rotation().matrix()
     drift = float(np.linalg.norm(X1.translation()[:2] - X0.translation()[:2]))
     rec = {
@@ -63,7 +63,7 @@ def run_trial(skill_name: str, state_yaw: float, rng: np.random.Generator) -> di
         "book": {k: round(float(v), 4) for k, v in dc.asdict(params).items()
                  if isinstance(v, float)},
         "healthy": bool(result.healthy), "reason": result.reason,
-        "yaw_change_deg": round(wrap_deg(world.book_yaw_deg() - y0), 3),
+        "yaw_change_deg": round(wrap_deg(world.object_yaw_deg() - y0), 3),
         "drift_m": round(drift, 4),
         "up_z": round(float(R[2, 2]), 4),
         "sim_s": round(float(result.sim_seconds), 3),

@@ -143,7 +143,7 @@ def _plant_only(scenario, book_params):
     directives = (scenario.directives
                   or LoadModelDirectives(str(models.scene_path())).directives)
     ProcessModelDirectives(ModelDirectives(directives=directives), plant, parser)
-    if scenario.book:
+    if scenario.add_object:
         parser.AddModelsFromString(book_sdf(book_params), "sdf")
     plant.Finalize()
     _filter_wrist_self_collisions(plant, scene_graph, scenario.arms)
@@ -166,7 +166,7 @@ def ceiling(program: Program, repeats: int) -> dict:
     breaks = np.concatenate([t[keep] - 0.5 * h, [t[keep][-1] + 0.5 * h]])
     rtf, rtf_cpu, wall, err = [], [], [], []
     for _ in range(repeats):
-        builder, plant = _plant_only(world.scenario, world.book_params)
+        builder, plant = _plant_only(world.scenario, world.object_params)
         for j, inst in enumerate(rec["instances"]):
             u = np.array([rec["inputs"][k][j] for k in np.flatnonzero(keep)]).T
             u = np.hstack([u, u[:, -1:]])

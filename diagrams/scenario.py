@@ -49,12 +49,20 @@ class HandGains:
 
 
 @dc.dataclass
-class BookPlacement:
-    """Where the book starts: position of its bottom-face centre on the table, yaw in deg."""
+class ObjectPlacement:
+    """Where the object starts: position of its bottom-face centre on the table, yaw in deg."""
 
     x: float = 0.58
     y: float = 0.0
     yaw_deg: float = 0.0
+
+
+@dc.dataclass
+class ItemPlacement:
+    """Where an object's item (the box task's cube) starts on the table: its centre's x, y."""
+
+    x: float = 0.45
+    y: float = -0.32
 
 
 @dc.dataclass
@@ -83,9 +91,12 @@ class Scenario:
     # Tool centre point: offset of the controlled frame from the hand mount along its z (m);
     # the default is the fingertip-sphere centres with straight fingers.
     tcp_offset: float = 0.234
-    # Add the parametric book (models.book) and where it starts.
-    book: bool = True
-    book_placement: BookPlacement = dc.field(default_factory=BookPlacement)
+    # Add the task's object (the parameters given to the station say which: a book by
+    # default; see models.objects) and where it starts; an item (if the object has one,
+    # e.g. the box task's cube) starts at ``item_placement``.
+    add_object: bool = True
+    object_placement: ObjectPlacement = dc.field(default_factory=ObjectPlacement)
+    item_placement: ItemPlacement = dc.field(default_factory=ItemPlacement)
     # Haptic logger sample rate (Hz).
     haptic_rate: float = 100.0
 

@@ -1,8 +1,8 @@
 # Named station scenarios. Load with diagrams.scenario.load_scenario(file, name).
 default: {}
 
-no_book:
-  book: false
+no_object:
+  add_object: false
 
 soft_wrists:
   arm_gains:

@@ -20,7 +20,9 @@ Exported ports, for each arm ``a`` in ``scenario.arms`` (``left``/``right``):
 ``a_hand.state``        out     the hand instance's plant state [q, v]
 ====================  ======  =====================================================
 
-plus ``book.visible_pose`` (camera: [x, y, z, yaw mod π]) when a book is present,
+plus ``object.visible_pose`` (camera: [x, y, z, yaw mod π] of the object's body, e.g. the book
+or the box) when an object is present and ``item.visible_pose`` (the same for the object's item,
+e.g. the box task's bar) when it has one,
 ``body_poses`` and ``contact_results`` (for experimenters' ground truth, not for skills), and
 the optional input ``applied_spatial_force`` (external disturbances, e.g. in tests).
 """
@@ -92,14 +94,36 @@ def table_height(plant: MultibodyPlant, context=None) -> float:
     return float(plant.EvalBodyPoseInWorld(context, body).translation()[2])
 
 
+def _set_default_object_poses(plant, ctx, scenario: Scenario, kind, params) -> None:
+    """The object at ``scenario.object_placement`` on the table; a lid on it, an item at
+    ``scenario.item_placement`` (its centre half its size above the table)."""
+    p, z = scenario.object_placement, table_height(plant, ctx)
+    X_WO = RigidTransform(RotationMatrix.MakeZRotation(np.deg2rad(p.yaw_deg)),
+                          [p.x, p.y, z + 1e-4])
+    plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName(kind.body), X_WO)
+    if kind.lid:
+        X_OL = RigidTransform([0.0, 0.0, params.lid_rest_z() + 5e-4])
+        plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName(kind.lid), X_WO @ X_OL)
+    if kind.item:
+        q = scenario.item_placement
+        plant.SetDefaultFloatingBaseBodyPose(
+            plant.GetBodyByName(kind.item),
+            RigidTransform([q.x, q.y, z + params.item_size / 2 + 1e-3]))
+
+
 def make_station(
-    scenario: Scenario, meshcat=None, book_params=None
+    scenario: Scenario, meshcat=None, object_params=None
 ) -> Diagram:
     """Build the station Diagram (see the module docstring for its ports).
 
     ``meshcat``: a ``pydrake.geometry.Meshcat`` to visualize in (None: no visualizer).
-    ``book_params``: the book to add (default ``BookParams()``) when ``scenario.book``.
+    ``object_params``: the object to add when ``scenario.add_object``: its parameters
+    (``models.book.BookParams``, ``models.box.BoxParams``; default the nominal book) say
+    which kind (``models.objects``).
     """
+    from models.book import BookParams
+    from models.objects import object_kind
+
     validate_scenario(scenario)
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(scenario.plant_config, builder)
@@ -108,23 +132,16 @@ def make_station(
     models.add_package(parser)
     directives = scenario.directives or LoadModelDirectives(str(models.scene_path())).directives
     ProcessModelDirectives(ModelDirectives(directives=directives), plant, parser)
-    book = None
-    if scenario.book:
-        from models.book import BookParams, book_sdf
-
-        params = book_params or BookParams()
-        (book,) = parser.AddModelsFromString(book_sdf(params), "sdf")
+    kind = None
+    if scenario.add_object:
+        object_params = object_params if object_params is not None else BookParams()
+        kind = object_kind(object_params)
+        kind.add(parser, object_params)
     plant.Finalize()
     _filter_wrist_self_collisions(plant, scene_graph, scenario.arms)
     ctx = plant.CreateDefaultContext()
-
-    if book is not None:
-        p = scenario.book_placement
-        X_WB = RigidTransform(
-            RotationMatrix.MakeZRotation(np.deg2rad(p.yaw_deg)),
-            [p.x, p.y, table_height(plant, ctx) + 1e-4],
-        )
-        plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName("book", book), X_WB)
+    if kind is not None:
+        _set_default_object_poses(plant, ctx, scenario, kind, object_params)
 
     g = scenario.arm_gains
     logger = builder.AddNamedSystem(
@@ -183,12 +200,14 @@ def make_station(
         builder.Connect(sensor.get_output_port(), logger.GetInputPort(f"{name}.wrench"))
         builder.Connect(ctrl.GetOutputPort("ee_pose"), logger.GetInputPort(f"{name}.ee_pose"))
 
-    if book is not None:
-        cam = builder.AddNamedSystem(
-            "book_camera", ObjectCamera(plant.GetBodyByName("book", book).index())
-        )
-        builder.Connect(plant.get_body_poses_output_port(), cam.get_input_port())
-        builder.ExportOutput(cam.get_output_port(), "book.visible_pose")
+    if kind is not None:
+        for role, body in (("object", kind.body), ("item", kind.item)):
+            if not body:
+                continue
+            cam = builder.AddNamedSystem(
+                f"{role}_camera", ObjectCamera(plant.GetBodyByName(body).index()))
+            builder.Connect(plant.get_body_poses_output_port(), cam.get_input_port())
+            builder.ExportOutput(cam.get_output_port(), f"{role}.visible_pose")
     builder.ExportInput(plant.get_applied_spatial_force_input_port(), "applied_spatial_force")
     builder.ExportOutput(plant.get_body_poses_output_port(), "body_poses")
     builder.ExportOutput(plant.get_contact_results_output_port(), "contact_results")

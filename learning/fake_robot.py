@@ -5,8 +5,9 @@ hidden discrete state that preparatory skills change by the task's transition ta
 synthetic haptic logs whose shape is set by the state's group under each sensing action
 (states of one group give the same profile, so the action confuses them) plus noise and a
 per-object gain; and a complex skill that succeeds in the task's success states (failing
-with the task's small probability) and logs a fake wrist load and lift. The reward is the
-real rule, :func:`tasks.vocabulary.held_reward` with the task's thresholds. Everything is
+with the task's small probability) and logs a fake wrist load and lift (or, placing, an
+empty wrist and camera views of the item in the box or on its lid). The reward is the
+real rule, :func:`tasks.vocabulary.measured_reward` with the task's thresholds. Everything is
 seeded by the factory's seed.
 
 ``FakeRobotFactory(task, diverge_rollouts=(3,))`` makes the complex skill of roll-out 3
@@ -23,10 +24,16 @@ from pathlib import Path
 import numpy as np
 
 from learning.config import is_rollout_seed
-from tasks.vocabulary import Reward, SkillRun, held_reward, wrap_deg
+from tasks.vocabulary import Reward, SkillRun, measured_reward, wrap_deg
 
 N = 40  # samples per fake log
 WEIGH = "weigh"
+
+
+def fake_box_views(inside: bool) -> dict:
+    """Camera views of a nominal upright box with the item inside it or on its lid."""
+    return {"object": [0.58, 0.0, 0.75, 0.0], "object_size": [0.125, 0.18, 0.045],
+            "object_up": 1.0, "item": [0.58, 0.0, 0.775 if inside else 0.82, 0.0]}
 
 
 @dc.dataclass(frozen=True)
@@ -118,6 +125,9 @@ class FakeRobot:
         elif name == task.complex_skill:
             ok = (self.state in task.fake.success_states
                   and self.rng.random() >= task.fake.failure)
+            if task.reward.measure == "placed_in_box":  # let go; the camera: in or on top
+                return SkillRun(name, self._log(zero, zero, zero), True, "", 2.0, 0.0,
+                                views_after=fake_box_views(ok))
             lift = np.clip((s - 0.3) * 0.25, 0.0, 0.1)
             force = np.where(s > 0.3, 5.0 if ok else 0.2, 0.0)
             log = self._log(force, zero, lift)
@@ -132,10 +142,7 @@ class FakeRobot:
         return SkillRun(name, log, True, "", 2.0, 0.0, object_log=log)
 
     def reward(self, run: SkillRun) -> Reward:
-        try:
-            return held_reward(run.log, self.task.reward.held)
-        except ValueError as e:
-            return Reward(False, f"no reward: {e}")
+        return measured_reward(self.task, run)
 
     def save_recording(self, path: str) -> str:
         p = Path(path)

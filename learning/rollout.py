@@ -225,21 +225,34 @@ def replay(record: RolloutRecord, factory: RobotFactory, task, config: PlayConfi
             "reproduced": healthy == record.healthy and success == record.success}
 
 
-def trial(factory: RobotFactory, task, state: str, seed: np.random.SeedSequence) -> dict:
+def trial(factory: RobotFactory, task, state: str, seed: np.random.SeedSequence,
+          skills: tuple[str, ...] = ()) -> dict:
     """The complex skill alone from ``state`` on a fresh randomised object (the sense
-    study's check that the skill succeeds where it was taught and fails elsewhere)."""
+    study's check that the skill succeeds where it was taught and fails elsewhere); with
+    ``skills`` (e.g. ``("flip",)``), those run first and the state each leaves is measured.
+    """
     world_seed, prep_seed = (np.random.SeedSequence(seed.entropy, spawn_key=(*seed.spawn_key, k))
                              for k in (0, 1))
     robot = factory(world_seed)
+    after, run, rew = [], None, None
     try:
         robot.place(state, np.random.default_rng(prep_seed))
         measured = robot.true_state()
-        run = robot.run_skill(task.complex_skill)
-        rew = robot.reward(run) if run.healthy else None
+        for name in skills:
+            run = robot.run_skill(name)
+            after.append(robot.true_state() if run.healthy else "unhealthy")
+            if not run.healthy:
+                break
+        if run is None or run.healthy:
+            run = robot.run_skill(task.complex_skill)
+            rew = robot.reward(run) if run.healthy else None
     finally:
         robot.close()
-    return {"state": state, "measured_state": measured, "healthy": run.healthy,
-            "success": bool(rew and rew.success),
-            "reason": rew.reason if rew else run.reason,
-            "details": {k: round(float(v), 4) for k, v in (rew.details if rew else {}).items()},
-            "sim_seconds": round(run.sim_seconds, 2), "wall_seconds": round(run.wall_seconds, 2)}
+    out = {"state": state, "measured_state": measured, "healthy": run.healthy,
+           "success": bool(rew and rew.success),
+           "reason": rew.reason if rew else run.reason,
+           "details": {k: round(float(v), 4) for k, v in (rew.details if rew else {}).items()},
+           "sim_seconds": round(run.sim_seconds, 2), "wall_seconds": round(run.wall_seconds, 2)}
+    if skills:
+        out.update(before=list(skills), state_after=after)
+    return out

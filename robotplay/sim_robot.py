@@ -2,20 +2,21 @@
 
 :class:`SimRobotFactory` (picklable, so process-pool and Ray workers can use it) makes one
 :class:`SimRobot` per database book or roll-out: a fresh :class:`skills.world.World` with an
-object drawn from the task's world (:func:`skills.sampling.draw_book`, seeded). ``place`` is
-the supervisor's or experimenter's hand (``World.set_book_pose`` at the object's drawn
-position with the state's yaw plus the task's yaw noise: dropped flat, at rest). Skills run
-from the YAML library; their logs go to the learner in the object (camera) frame; the reward
-is the task's measurement (``held_weight``: :func:`tasks.vocabulary.held_reward` on the
-complex skill's wrist force). ``true_yaw`` / ``true_state`` are the experimenter's
-measurements (``World.book_yaw_deg``), stored for evaluation only.
+object drawn from the task's world (:func:`skills.sampling.draw_object`, seeded). ``place`` is
+the supervisor's or experimenter's hand (:func:`skills.setup.prepare_state` at the object's
+drawn position with the state's yaw plus the task's yaw noise: dropped flat, at rest; the
+box's lid on or aside). Skills run from the YAML library; their logs go to the learner in
+the object (camera) frame; the reward is the task's measurement
+(:func:`tasks.vocabulary.measured_reward`: the held weight on the wrist, or the wrist empty
+and the cameras seeing the item in the box). ``true_yaw`` / ``true_state`` are the
+experimenter's measurements (:func:`skills.setup.observed_state`), for evaluation only.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from tasks.vocabulary import Reward, SkillRun, held_reward, state_of_yaw
+from tasks.vocabulary import Reward, SkillRun, measured_reward
 
 
 class SimRobotFactory:
@@ -61,13 +62,13 @@ class SimRobotFactory:
 
 class SimRobot:
     def __init__(self, task, scenario, seed: np.random.SeedSequence, record: bool = False):
-        from skills.sampling import draw_book, placed_scenario
+        from skills.sampling import draw_object, placed_scenario
         from skills.world import World
 
         self.task = task
-        draw = draw_book(np.random.default_rng(seed), task)
+        draw = draw_object(np.random.default_rng(seed), task)
         self.scenario = placed_scenario(scenario, task, draw, task.state_names[0])
-        self.x, self.y = self.scenario.book_placement.x, self.scenario.book_placement.y
+        self.x, self.y = self.scenario.object_placement.x, self.scenario.object_placement.y
         self.meshcat = None
         if record:
             from pydrake.geometry import Meshcat
@@ -80,9 +81,11 @@ class SimRobot:
             start_recording(self.world.station, self.meshcat)
 
     def place(self, state: str, rng: np.random.Generator) -> None:
+        from skills.setup import prepare_state
+
         noise = self.task.world.placement.yaw_noise_deg
         yaw = self.task.state(state).yaw_deg + float(rng.uniform(-noise, noise))
-        self.world.set_book_pose(self.x, self.y, yaw)
+        prepare_state(self.world, self.task, state, self.x, self.y, yaw)
 
     def run_skill(self, name: str) -> SkillRun:
         from skills.haptics import object_frame_log
@@ -93,17 +96,15 @@ class SimRobot:
         return run
 
     def reward(self, run: SkillRun) -> Reward:
-        try:
-            rew = held_reward(run.log, self.task.reward.held)
-        except ValueError as e:
-            return Reward(False, f"no reward: {e}")
-        return Reward(bool(rew.success and run.healthy), rew.reason, rew.details)
+        return measured_reward(self.task, run)
 
     def true_yaw(self) -> float:
-        return self.world.book_yaw_deg()
+        return self.world.object_yaw_deg()
 
     def true_state(self) -> str:
-        return state_of_yaw(self.world.book_yaw_deg(), self.task.state_yaws())
+        from skills.setup import observed_state
+
+        return observed_state(self.world, self.task)
 
     def save_recording(self, path: str) -> str:
         from diagrams.recording import save_recording

@@ -68,11 +68,11 @@ from __future__ import annotations
 
 import time
 
-from skills.sampling import BookDraw, placed_scenario
+from skills.sampling import ObjectDraw, placed_scenario
 from tasks.vocabulary import held_reward
 
 
-def run_trial(task, state: str, draw: BookDraw, scenario=None, skill=None) -> dict:
+def run_trial(task, state: str, draw: ObjectDraw, scenario=None, skill=None) -> dict:
     """Place ``draw``'s book in ``state`` of ``task`` (with its offsets), run the task's
     complex skill (or ``skill``), score it with the task's reward.
 
@@ -86,9 +86,9 @@ def run_trial(task, state: str, draw: BookDraw, scenario=None, skill=None) -> di
     s = placed_scenario(scenario or load_scenario(), task, draw, state)
     wall0 = time.perf_counter()
     world = World(s, draw.params)
-    z0 = float(world.book_pose().translation()[2])
+    z0 = float(world.object_pose().translation()[2])
     res = (skill or get_skill(task.complex_skill)).run(world)
-    z1 = float(world.book_pose().translation()[2])
+    z1 = float(world.object_pose().translation()[2])
     rep = held_reward(res.log, task.reward.held) if res.log else None
     d = rep.details if rep else {}
     return {

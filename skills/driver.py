@@ -61,7 +61,8 @@ class DriverMemory:
     ``program`` (None when idle), ``phase`` (index; −1 before the first tick), ``t0`` (start
     of the phase, s), ``cmd`` ({arm: :class:`ArmCommand`}), ``pose_from``/``pose_to`` and
     ``hand_from``/``hand_to`` ({arm: array}: the current phase's interpolation ends),
-    ``object`` (the camera's [x, y, z, yaw] the skill uses, None until read), ``windows``
+    ``object`` and ``item`` (the cameras' [x, y, z, yaw] of the object and of its item, the
+    skill's frames ``object`` and ``item``; None until read), ``windows``
     ([[t_start, t_end or None]] of the logged phases), ``events`` ([(name, t)]), ``done``.
 
     Drake copies abstract state on every update (``Value.Clone``/``SetFrom`` use deepcopy);
@@ -71,7 +72,7 @@ class DriverMemory:
     """
 
     __slots__ = ("program", "phase", "t0", "cmd", "pose_from", "pose_to", "hand_from",
-                 "hand_to", "object", "windows", "events", "done")
+                 "hand_to", "object", "item", "windows", "events", "done")
     _ALIASES = {"from": "pose_from", "to": "pose_to"}
 
     def __init__(self, cmd: dict[str, ArmCommand]):
@@ -80,6 +81,7 @@ class DriverMemory:
         self.cmd = cmd
         self.pose_from = self.pose_to = self.hand_from = self.hand_to = None
         self.object: np.ndarray | None = None
+        self.item: np.ndarray | None = None
         self.windows: list[list] = []
         self.events: list[tuple[str, float]] = []
         self.done = True
@@ -91,6 +93,7 @@ class DriverMemory:
         m.pose_from, m.pose_to = _copy_arrays(self.pose_from), _copy_arrays(self.pose_to)
         m.hand_from, m.hand_to = _copy_arrays(self.hand_from), _copy_arrays(self.hand_to)
         m.object = None if self.object is None else self.object.copy()
+        m.item = None if self.item is None else self.item.copy()
         m.windows = [list(w) for w in self.windows]
         m.events = list(self.events)  # (str, float) tuples
         return m
@@ -108,7 +111,8 @@ class SkillDriver(LeafSystem):
 
     Input ports, per arm ``a``:
         a_arm.ee_pose (7), a_arm.wrench (6): the station's measurements.
-    and ``object_pose`` (4): the camera's [x, y, z, yaw mod π].
+    and ``object_pose`` (4), ``item_pose`` (4): the cameras' [x, y, z, yaw mod π] of the
+    object and of the item a skill carries (zeros where there is none).
     Output ports, per arm ``a``:
         a_arm.pose_desired (7), a_arm.stiffness (6), a_arm.wrench_feedforward (6),
         a_hand.position_desired (7, rad).
@@ -125,6 +129,7 @@ class SkillDriver(LeafSystem):
                 self.DeclareVectorInputPort(f"{a}_arm.wrench", 6),
             )
         self._obj = self.DeclareVectorInputPort("object_pose", 4)
+        self._item = self.DeclareVectorInputPort("item_pose", 4)
         self._state = self.DeclareAbstractState(AbstractValue.Make(self.idle_memory()))
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
         deps = {self.abstract_state_ticket(self._state)}
@@ -152,7 +157,8 @@ class SkillDriver(LeafSystem):
     def start(self, context, program: Program) -> None:
         """Begin ``program`` at the context's time (the object pose is read at the next tick)."""
         m = copy.deepcopy(self.memory(context))
-        m.program, m.phase, m.t0, m.object = program, -1, context.get_time(), None
+        m.program, m.phase, m.t0 = program, -1, context.get_time()
+        m.object = m.item = None
         m.windows, m.events, m.done = [], [], False
         context.get_mutable_abstract_state(self._state).set_value(m)
 
@@ -170,8 +176,8 @@ class SkillDriver(LeafSystem):
             rpy = RollPitchYaw([0.0, 0.0, 0.0] if relative else [0, np.pi, 0])
         if target.frame == "world":
             X = RigidTransform(rpy, target.xyz)
-        elif target.frame == "object":
-            x, y, z, yaw = m.object
+        elif target.frame in ("object", "item"):
+            x, y, z, yaw = m.object if target.frame == "object" else m.item
             yaw = robot_aligned_yaw(yaw)
             X_WO = RigidTransform(RotationMatrix.MakeZRotation(yaw), [x, y, z])
             X = X_WO @ RigidTransform(rpy, target.xyz)
@@ -185,6 +191,10 @@ class SkillDriver(LeafSystem):
             raise ValueError(f"unknown reference frame '{target.frame}'")
         return pose_to_vector(X)
 
+    def _observe(self, m: DriverMemory, context) -> None:
+        m.object = np.array(self._obj.Eval(context))
+        m.item = np.array(self._item.Eval(context))
+
     def _enter(self, m: DriverMemory, index: int, t: float, context) -> None:
         prog: Program = m.program
         m.phase, m.t0 = index, t
@@ -194,7 +204,7 @@ class SkillDriver(LeafSystem):
         phase: Phase = prog.phases[index]
         m.events.append((phase.name, t))
         if phase.reobserve:
-            m.object = np.array(self._obj.Eval(context))
+            self._observe(m, context)
         m.pose_from = {a: m.cmd[a].pose.copy() for a in self._arms}
         m.hand_from = {a: m.cmd[a].hand.copy() for a in self._arms}
         m.pose_to, m.hand_to = {}, {}
@@ -225,7 +235,7 @@ class SkillDriver(LeafSystem):
             return
         t = context.get_time()
         if m.object is None:
-            m.object = np.array(self._obj.Eval(context))
+            self._observe(m, context)
         prog: Program = m.program
         if m.phase < 0:
             self._enter(m, 0, t, context)

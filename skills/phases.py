@@ -4,7 +4,8 @@ A phase moves each named arm's TCP target (min-jerk) to a pose given in a refere
 sets stiffness, feed-forward wrench and hand posture, and lasts ``duration`` seconds or until
 a force guard fires. Reference frames: ``world``; ``object`` (from the camera's view of the
 object when the skill starts: its centre, and its yaw reduced modulo 90° so that the frame's
-−x side is the edge facing the robot, whichever edge that is); ``start`` (the arm's target
+−x side is the edge facing the robot, whichever edge that is); ``item`` (the same for the item
+a skill carries, e.g. the box task's cube); ``start`` (the arm's target
 when the phase starts; offsets in world axes); ``start_object`` (the same, offsets along the
 object frame's axes, so a book lying a few degrees off still gets pushed along its own
 edges). Positions are metres, angles degrees.

@@ -4,33 +4,45 @@ import dataclasses as dc
 
 import numpy as np
 
-from models.book import BookParams, sample_book_params
-
 
 @dc.dataclass
-class BookDraw:
-    """One randomised book and where it is put (offsets from the nominal placement)."""
+class ObjectDraw:
+    """One randomised object (``models.book.BookParams``, ``models.box.BoxParams``) and
+    where it is put (offsets from the nominal placement)."""
 
-    params: BookParams
+    params: object
     dx: float
     dy: float
     dyaw_deg: float
 
 
-def draw_book(rng: np.random.Generator, task) -> BookDraw:
-    """A book from the task's ranges with its placement noise (uniform ±noise): the book's
-    parameters first, then (dx, dy), then the yaw offset — one stream, in this order."""
-    params = sample_book_params(rng, task.object_ranges())
+def draw_object(rng: np.random.Generator, task) -> ObjectDraw:
+    """An object from the task's ranges with its placement noise (uniform ±noise): the
+    object's parameters first, then (dx, dy), then the yaw offset — one stream, in this
+    order (for the book exactly the draws of the earlier book-only sampler)."""
+    from models.objects import object_kind
+
+    params = object_kind(task.world.object).sample(rng, task.object_ranges())
     p = task.world.placement
     dx, dy = rng.uniform(-p.position_noise_m, p.position_noise_m, 2)
     dyaw = rng.uniform(-p.yaw_noise_deg, p.yaw_noise_deg)
-    return BookDraw(params, float(dx), float(dy), float(dyaw))
+    return ObjectDraw(params, float(dx), float(dy), float(dyaw))
 
 
-def placed_scenario(scenario, task, draw: BookDraw, state: str):
-    """``scenario`` with the book at the task's placement plus ``draw``'s offsets, in
-    ``state`` (its yaw plus the draw's yaw offset)."""
-    p = task.world.placement
-    return dc.replace(scenario, book_placement=dc.replace(
-        scenario.book_placement, x=p.x + draw.dx, y=p.y + draw.dy,
-        yaw_deg=task.state(state).yaw_deg + draw.dyaw_deg))
+def nominal_draw(task) -> ObjectDraw:
+    """The task's object with default parameters and no placement noise."""
+    from models.objects import object_kind
+
+    return ObjectDraw(object_kind(task.world.object).params(), 0.0, 0.0, 0.0)
+
+
+def placed_scenario(scenario, task, draw: ObjectDraw, state: str):
+    """``scenario`` with the object at the task's placement plus ``draw``'s offsets, in
+    ``state`` (its yaw plus the draw's yaw offset), and the item at the task's spot."""
+    p, item = task.world.placement, task.world.item
+    return dc.replace(
+        scenario,
+        object_placement=dc.replace(scenario.object_placement, x=p.x + draw.dx,
+                                    y=p.y + draw.dy,
+                                    yaw_deg=task.state(state).yaw_deg + draw.dyaw_deg),
+        item_placement=dc.replace(scenario.item_placement, x=item[0], y=item[1]))

@@ -15,7 +15,7 @@ from pydrake.common.yaml import yaml_load_typed
 from skills.phases import HAND_POSTURES, Phase, Program
 
 KINDS = ("sensing", "preparatory", "complex")
-FRAMES = ("world", "object", "start", "start_object")
+FRAMES = ("world", "object", "item", "start", "start_object")
 
 
 @dc.dataclass

@@ -11,26 +11,32 @@ from pydrake.systems.framework import DiagramBuilder, EventStatus
 from diagrams.pose import yaw_of
 from diagrams.scenario import Scenario
 from diagrams.station import make_station, table_height
-from models.book import BookParams
 from skills.driver import SkillDriver
 from skills.phases import Program
 from tasks.vocabulary import HapticLog, SkillRun
 
 
 class World:
-    """Station + driver + simulator; the book stays wherever the last skill left it.
+    """Station + driver + simulator; the object stays wherever the last skill left it.
 
+    ``object_params``: the task's object (``models.book.BookParams`` by default, or
+    ``models.box.BoxParams``: the box, its lid and the cube; see ``models.objects``).
     ``meshcat``: visualize (and allow recording) in this Meshcat. The experimenter's
-    ground truth (:meth:`book_pose`) is for evaluation and studies, never for skills.
+    ground truth (:meth:`object_pose`, :meth:`body_pose`) is for evaluation and studies,
+    never for skills; skills see the cameras (:meth:`views`).
     """
 
-    def __init__(self, scenario: Scenario, book_params: BookParams | None = None,
-                 meshcat=None, settle: float = 0.3):
+    def __init__(self, scenario: Scenario, object_params=None, meshcat=None,
+                 settle: float = 0.3):
+        from models.book import BookParams
+        from models.objects import object_kind
+
         self.scenario = scenario
-        self.book_params = book_params or BookParams()
+        self.object_params = object_params if object_params is not None else BookParams()
+        self.kind = object_kind(self.object_params) if scenario.add_object else None
         builder = DiagramBuilder()
         station = builder.AddNamedSystem("station", make_station(scenario, meshcat,
-                                                                 self.book_params))
+                                                                 self.object_params))
         driver = builder.AddNamedSystem(
             "driver", SkillDriver(scenario.arms, scenario.arm_gains.stiffness)
         )
@@ -43,13 +49,17 @@ class World:
                                 station.GetInputPort(f"{a}_arm.{port}"))
             builder.Connect(driver.GetOutputPort(f"{a}_hand.position_desired"),
                             station.GetInputPort(f"{a}_hand.position_desired"))
-        if scenario.book:
-            builder.Connect(station.GetOutputPort("book.visible_pose"),
-                            driver.GetInputPort("object_pose"))
-        else:
-            from pydrake.systems.primitives import ConstantVectorSource
-            zero = builder.AddSystem(ConstantVectorSource(np.zeros(4)))
-            builder.Connect(zero.get_output_port(), driver.GetInputPort("object_pose"))
+        self._views = []
+        for role in ("object", "item"):
+            port = f"{role}.visible_pose"
+            if station.HasOutputPort(port):
+                builder.Connect(station.GetOutputPort(port), driver.GetInputPort(f"{role}_pose"))
+                self._views.append(role)
+            else:
+                from pydrake.systems.primitives import ConstantVectorSource
+
+                zero = builder.AddSystem(ConstantVectorSource(np.zeros(4)))
+                builder.Connect(zero.get_output_port(), driver.GetInputPort(f"{role}_pose"))
         self.diagram = builder.Build()
         self.station, self.driver = station, driver
         self.meshcat = meshcat
@@ -74,25 +84,49 @@ class World:
             self._advance(settle)
 
     # ---- ground truth (experimenter only) -----------------------------------------------
-    def book_pose(self) -> RigidTransform:
-        """True pose of the book in world (experimenter's ground truth, not for skills)."""
-        return self.plant.EvalBodyPoseInWorld(self._plant_ctx, self.plant.GetBodyByName("book"))
+    def body_pose(self, name: str) -> RigidTransform:
+        """True pose of a body in world (experimenter's ground truth, not for skills)."""
+        return self.plant.EvalBodyPoseInWorld(self._plant_ctx, self.plant.GetBodyByName(name))
 
-    def book_yaw_deg(self) -> float:
-        """True book yaw in degrees, (−180, 180]."""
-        return float(np.rad2deg(yaw_of(self.book_pose())))
+    def object_pose(self) -> RigidTransform:
+        """True pose of the object's body (the book, the box) in world."""
+        return self.body_pose(self.kind.body)
 
-    def set_book_pose(self, x: float, y: float, yaw_deg: float) -> None:
-        """Place the book flat on the table (a supervisor's hand), at rest."""
-        body = self.plant.GetBodyByName("book")
-        X = RigidTransform(RotationMatrix.MakeZRotation(np.deg2rad(yaw_deg)),
-                           [x, y, self.table_z + 1e-4])
-        self.plant.SetFreeBodyPose(self._plant_ctx, body, X)
-        self.plant.SetFreeBodySpatialVelocity(
-            self._plant_ctx, body, SpatialVelocity(np.zeros(3), np.zeros(3)))
+    def object_yaw_deg(self) -> float:
+        """True object yaw in degrees, (−180, 180]."""
+        return float(np.rad2deg(yaw_of(self.object_pose())))
+
+    def set_body_poses(self, poses: dict[str, RigidTransform]) -> None:
+        """Put bodies at ``poses`` (a supervisor's hand), at rest."""
+        for name, X in poses.items():
+            body = self.plant.GetBodyByName(name)
+            self.plant.SetFreeBodyPose(self._plant_ctx, body, X)
+            self.plant.SetFreeBodySpatialVelocity(
+                self._plant_ctx, body, SpatialVelocity(np.zeros(3), np.zeros(3)))
         # Re-initialise so the plant's sampled outputs (and lagged contact data) are
         # recomputed for the new state.
         self.simulator.Initialize()
+
+    def on_table(self, x: float, y: float, yaw_deg: float = 0.0, z: float = 1e-4
+                 ) -> RigidTransform:
+        """A pose ``z`` above the table top at (x, y) with ``yaw_deg``."""
+        return RigidTransform(RotationMatrix.MakeZRotation(np.deg2rad(yaw_deg)),
+                              [x, y, self.table_z + z])
+
+    def set_object_pose(self, x: float, y: float, yaw_deg: float) -> None:
+        """Place the object's body flat on the table (a supervisor's hand), at rest."""
+        self.set_body_poses({self.kind.body: self.on_table(x, y, yaw_deg)})
+
+    def views(self) -> dict:
+        """What the cameras see now: ``object`` and ``item`` ([x, y, z, yaw mod pi]), the
+        object's outline ``object_size`` ([x, y, z] extent, m) and ``object_up`` (cosine of
+        its tilt: 1 upright, -1 upside down)."""
+        out = {role: [float(v) for v in self.station.GetOutputPort(
+            f"{role}.visible_pose").Eval(self._station_ctx)] for role in self._views}
+        if self.kind is not None:
+            out["object_size"] = [float(v) for v in self.kind.size(self.object_params)]
+            out["object_up"] = float(self.object_pose().rotation().matrix()[2, 2])
+        return out
 
     def ee_pose(self, arm: str) -> np.ndarray:
         return self.station.GetOutputPort(f"{arm}_arm.ee_pose").Eval(self._station_ctx)
@@ -161,7 +195,8 @@ class World:
         log = self._windowed(self.logger.log(self.context), mem.windows, t0)
         obj = [] if mem.object is None else [float(v) for v in mem.object]
         return SkillRun(name, log, self.healthy, self.reason, self.context.get_time() - t0,
-                        time.perf_counter() - wall, list(mem.events), obj)
+                        time.perf_counter() - wall, list(mem.events), obj,
+                        views_after=self.views() if self.healthy else {})
 
     @staticmethod
     def _windowed(log: HapticLog, windows, t0: float) -> HapticLog:

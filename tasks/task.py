@@ -20,11 +20,12 @@ import math
 from functools import cache
 from pathlib import Path
 
-from tasks.vocabulary import RewardThresholds
+from tasks.vocabulary import PlacedThresholds, RewardThresholds
 
 TASKS_DIR = Path(__file__).resolve().parent
-OBJECTS = ("book",)
-MEASURES = ("held_weight",)
+OBJECTS = ("book", "box")  # models.objects.OBJECT_KINDS
+MEASURES = ("held_weight", "placed_in_box")
+LIDS = ("", "on", "off")
 
 
 class TaskError(ValueError):
@@ -34,10 +35,12 @@ class TaskError(ValueError):
 @dc.dataclass
 class StateSpec:
     """One perceptual state and how a supervisor prepares it: the object put down flat
-    with yaw ``yaw_deg`` (plus the placement noise)."""
+    with yaw ``yaw_deg`` (plus the placement noise); for an object with a lid (the box)
+    ``lid`` says whether the supervisor puts it on (``on``) or away (``off``)."""
 
     name: str = ""
     yaw_deg: float = 0.0
+    lid: str = ""
     description: str = ""
 
 
@@ -56,20 +59,28 @@ class Placement:
 class WorldSpec:
     """The object on the table: its model (``object``), its randomisation ranges (field
     of the object's parameter ranges -> [lo, hi], e.g. ``models.book.BookRanges``; the
-    fields not given keep their defaults) and its placement."""
+    fields not given keep their defaults) and its placement. ``item``: where the supervisor
+    puts the object's item (the box task's cube: its centre's world x, y); ``aside``: where
+    a removed lid is put (world x, y)."""
 
     object: str = "book"
     ranges: dict[str, list[float]] = dc.field(default_factory=dict)
     placement: Placement = dc.field(default_factory=Placement)
+    item: list[float] = dc.field(default_factory=lambda: [0.45, -0.32])
+    aside: list[float] = dc.field(default_factory=lambda: [0.95, 0.45])
 
 
 @dc.dataclass
 class RewardSpec:
     """Which measurement decides the complex skill's success, and its thresholds.
-    ``held_weight``: the wrist reads a held object's load (``tasks.vocabulary.held_reward``)."""
+    ``held_weight``: the wrist reads a held object's load (``tasks.vocabulary.held_reward``,
+    thresholds ``held``); ``placed_in_box``: the wrist is empty and the camera sees the item
+    inside the box below its rim (``tasks.vocabulary.placed_reward``, thresholds ``placed``).
+    Weighing always uses ``held``."""
 
     measure: str = "held_weight"
     held: RewardThresholds = dc.field(default_factory=RewardThresholds)
+    placed: PlacedThresholds = dc.field(default_factory=PlacedThresholds)
 
 
 @dc.dataclass
@@ -150,10 +161,12 @@ class Task:
         return list(dict.fromkeys(names))
 
     def object_ranges(self):
-        """The object's randomisation ranges as its typed ranges (``models.book.BookRanges``)."""
-        from models.book import BookRanges
+        """The object's randomisation ranges as its typed ranges (``models.book.BookRanges``,
+        ``models.box.BoxRanges``; see ``models.objects``)."""
+        from models.objects import object_kind
 
-        return BookRanges(**{k: tuple(v) for k, v in self.world.ranges.items()})
+        ranges = object_kind(self.world.object).ranges
+        return ranges(**{k: tuple(v) for k, v in self.world.ranges.items()})
 
     def to_dict(self) -> dict:
         return dc.asdict(self)
@@ -175,9 +188,16 @@ def validate_task(t: Task, where: str = "task") -> Task:
     names = t.state_names
     if len(names) < 2 or len(set(names)) != len(names) or not all(names):
         bad("states", list(names), "need at least 2 distinct, named states")
+    has_lid = t.world.object == "box"
     for i, s in enumerate(t.states):
         if not math.isfinite(s.yaw_deg):
             bad(f"states[{i}].yaw_deg", s.yaw_deg, "must be finite")
+        if s.lid not in LIDS:
+            bad(f"states[{i}].lid", s.lid, f"not one of {list(LIDS[1:])}")
+        if has_lid and not s.lid:
+            bad(f"states[{i}].lid", s.lid, f"the {t.world.object} has a lid: say on or off")
+        if s.lid and not has_lid:
+            bad(f"states[{i}].lid", s.lid, f"the {t.world.object} has no lid")
     for field in ("sensing", "preparatory"):
         v = getattr(t, field)
         if not v or len(set(v)) != len(v) or not all(v):
@@ -189,6 +209,8 @@ def validate_task(t: Task, where: str = "task") -> Task:
     w = t.world
     if w.object not in OBJECTS:
         bad("world.object", w.object, f"unknown object (known: {list(OBJECTS)})")
+    if t.reward.measure == "placed_in_box" and w.object != "box":
+        bad("reward.measure", t.reward.measure, f"needs a box, not a {w.object}")
     try:
         t.object_ranges()
     except TypeError as e:
@@ -202,10 +224,15 @@ def validate_task(t: Task, where: str = "task") -> Task:
         bad("world.placement.position_noise_m", p.position_noise_m, "not in [0, 0.05] m")
     if not 0.0 <= p.yaw_noise_deg <= 40.0:
         bad("world.placement.yaw_noise_deg", p.yaw_noise_deg, "not in [0, 40] deg")
+    for field in ("item", "aside"):
+        xy = getattr(w, field)
+        if len(xy) != 2 or not all(math.isfinite(v) for v in xy):
+            bad(f"world.{field}", xy, "must be a finite [x, y] (m)")
     if t.reward.measure not in MEASURES:
         bad("reward.measure", t.reward.measure, f"unknown measurement (known: {list(MEASURES)})")
     try:
         t.reward.held.validate("reward.held")
+        t.reward.placed.validate("reward.placed")
     except ValueError as e:
         raise TaskError(f"{where}: {e}") from None
     lp = t.learning

@@ -28,7 +28,8 @@ class SkillRun:
     """One skill's run. ``log``: world-frame haptic log of the skill's logged phases;
     ``object_log``: the same with positions in the camera's object frame (what a
     classifier reads; None when not computed); ``object_pose``: the camera's view of the
-    object when the skill started ``[x, y, z, yaw mod pi]``."""
+    object when the skill started ``[x, y, z, yaw mod pi]``; ``views_after``: what the
+    cameras see when it ended (``{"object": [...], "item": [...]}``)."""
 
     name: str
     log: HapticLog
@@ -39,6 +40,7 @@ class SkillRun:
     events: list = dc.field(default_factory=list)
     object_pose: list = dc.field(default_factory=list)
     object_log: HapticLog | None = None
+    views_after: dict = dc.field(default_factory=dict)
 
     @property
     def sensed_log(self) -> HapticLog:
@@ -157,3 +159,85 @@ def is_holding(log: HapticLog, th: RewardThresholds) -> bool:
     """Weighing: does the wrist of ``th.arm`` read a load (median |F| > min_force_N)?"""
     F = np.asarray(_arm_log(log, th.arm)["F"])
     return bool(len(F) and np.median(np.linalg.norm(F, axis=1)) > th.min_force_N)
+
+
+# ---- the camera- and force-measured placement reward ---------------------------------------
+@dc.dataclass
+class PlacedThresholds:
+    """When an item counts as placed in the box.
+
+    Over the last ``hold_seconds`` of the log the ``arm``'s wrist reads no load (median
+    |F| below ``max_force_N``: the hand let go), and the cameras' views when the skill ended
+    show the item's centre inside the box's inner footprint (the outline shrunk by
+    ``inset_m``) and at least ``below_rim_m`` below the rim.
+    """
+
+    arm: str = "right"
+    max_force_N: float = 1.0
+    hold_seconds: float = 0.5
+    inset_m: float = 0.005
+    below_rim_m: float = 0.005
+
+    def validate(self, where: str = "reward.placed") -> "PlacedThresholds":
+        def bad(field: str, why: str):
+            raise ValueError(f"{where}.{field} = {getattr(self, field)!r}: {why}")
+
+        if self.arm not in ARMS:
+            bad("arm", f"must be one of {list(ARMS)}")
+        for f in ("max_force_N", "hold_seconds"):
+            if not (math.isfinite(getattr(self, f)) and getattr(self, f) > 0):
+                bad(f, "must be > 0")
+        for f in ("inset_m", "below_rim_m"):
+            if not (math.isfinite(getattr(self, f)) and 0 <= getattr(self, f) <= 0.05):
+                bad(f, "must be in [0, 0.05] m")
+        return self
+
+
+def placed_reward(log: HapticLog, views: Mapping[str, list], th: PlacedThresholds) -> Reward:
+    """Success when the wrist is empty at the end of ``log`` and ``views`` (the cameras when
+    the skill ended: ``object`` [x, y, z, yaw], ``object_size`` [sx, sy, height] and
+    ``object_up`` (cosine of its tilt) of the box, ``item`` [x, y, z, yaw] of the item) show
+    the box upright and the item's centre inside its inner footprint and below its rim.
+    ``details``: median force (N), the item's offsets in the box frame (m) and its height
+    below the rim (m)."""
+    d = _arm_log(log, th.arm)
+    t, F = np.asarray(d["t"]), np.asarray(d["F"])
+    for key in ("object", "object_size", "object_up", "item"):
+        if key not in views:
+            raise ValueError(f"camera views lack '{key}' (have {sorted(views)})")
+    if len(t) < 2:
+        return Reward(False, "empty haptic log", {"median_force_N": 0.0})
+    med = float(np.median(np.linalg.norm(F[t >= t[-1] - th.hold_seconds], axis=1)))
+    bx, by, bz, yaw = (float(v) for v in views["object"])
+    sx, sy, height = (float(v) for v in views["object_size"])
+    ix, iy, iz = (float(v) for v in views["item"][:3])
+    c, s = math.cos(yaw), math.sin(yaw)
+    u, v = c * (ix - bx) + s * (iy - by), -s * (ix - bx) + c * (iy - by)
+    below = bz + height - iz
+    details = {"median_force_N": med, "item_u_m": u, "item_v_m": v, "below_rim_m": below}
+    if float(views["object_up"]) < 0.9:
+        return Reward(False, "the box is not upright", details)
+    if med >= th.max_force_N:
+        return Reward(False, f"the wrist still reads {med:.2f} N: the item was not let go",
+                      details)
+    if abs(u) > sx / 2 - th.inset_m or abs(v) > sy / 2 - th.inset_m:
+        return Reward(False, "the item is outside the box footprint", details)
+    if below < th.below_rim_m:
+        return Reward(False, f"the item is {-below:+.3f} m above the rim: not in the box",
+                      details)
+    return Reward(True, "item in the box", details)
+
+
+def measured_reward(task, run: SkillRun) -> Reward:
+    """The task's reward rule (``task.reward.measure``) applied to a complex skill's run;
+    a run without the needed measurements, or an unhealthy one, is a failure with a reason."""
+    try:
+        if task.reward.measure == "placed_in_box":
+            rew = placed_reward(run.log, run.views_after, task.reward.placed)
+        else:
+            rew = held_reward(run.log, task.reward.held)
+    except ValueError as e:
+        return Reward(False, f"no reward: {e}")
+    if not run.healthy:
+        return Reward(False, run.reason or "unhealthy run", rew.details)
+    return rew

@@ -39,8 +39,8 @@ def _record(name: str, task, state: str, seed: int, out: str) -> dict:
 
 def _row(r: dict) -> str:
     cells = [r["skill"], r["kind"], r["state"], f"{r['sim_seconds']:.1f}",
-             f"{r['book_yaw_before_deg']:.1f} → {r['book_yaw_after_deg']:.1f}",
-             r["book_state_after"],
+             f"{r['object_yaw_before_deg']:.1f} → {r['object_yaw_after_deg']:.1f}",
+             r["object_state_after"],
              {True: "success", False: "failure"}.get(r.get("reward_success"), ""),
              "" if r["healthy"] else r["reason"]]
     link = f'<a href="{Path(r["recording"]).name}">recording</a>'

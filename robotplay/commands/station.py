@@ -109,7 +109,7 @@ def run(args) -> int:
         scenario = load_scenario(args.scenario, args.scenario_name)
     except (FileNotFoundError, ValueError) as e:
         raise UserError(str(e)) from None
-    if not scenario.book or set(scenario.arms) != {"left", "right"}:
+    if not scenario.add_object or set(scenario.arms) != {"left", "right"}:
         raise UserError("the station demo needs both arms and the book in the scenario")
     out = run_station(args.duration, scenario, args.record, args.press_force)
     print_report(out, args.json)

@@ -16,7 +16,7 @@ from diagrams.pose import pose_vector, vector_to_pose
 from diagrams.scenario import Scenario
 
 SUBSYSTEMS = [
-    "plant", "scene_graph", "haptic_logger", "book_camera",
+    "plant", "scene_graph", "haptic_logger", "object_camera",
     "left_arm_controller", "right_arm_controller", "left_hand_controller",
     "right_hand_controller", "left_wrist_sensor", "right_wrist_sensor",
 ]
@@ -50,7 +50,7 @@ def test_subsystems_and_ports(rig):
         n_hand = plant.num_positions(hand) + plant.num_velocities(hand)
         assert st.GetOutputPort(f"{side}_hand.state").size() == n_hand
         assert plant.num_actuated_dofs(plant.GetModelInstanceByName(f"{side}_arm")) == 7
-    assert st.GetOutputPort("book.visible_pose").size() == 4
+    assert st.GetOutputPort("object.visible_pose").size() == 4
 
 
 def _angle_deg(p, q):
@@ -83,7 +83,7 @@ def test_free_hand_reads_zero_wrench(rig):
 
 def _deflection_under_load(k: float) -> float:
     """TCP deflection (m) along y under a 10 N push, with translational stiffness k."""
-    s = Scenario(book=False, arms=["left"])
+    s = Scenario(add_object=False, arms=["left"])
     s.arm_gains = dc.replace(s.arm_gains, stiffness=[60.0, 60.0, 60.0, k, k, k])
     r = Rig(s)
     r.reach("left", [0.45, 0.36, 1.0])
@@ -108,7 +108,7 @@ def test_lower_stiffness_proportionally_larger_deflection():
 
 
 def test_press_on_table_reads_commanded_force():
-    s = Scenario(book=False, arms=["left"])
+    s = Scenario(add_object=False, arms=["left"])
     r = Rig(s)
     r.port("left_hand.position_desired").FixValue(r.ctx, np.deg2rad([60, 60, 50, 60, 50, 60, 50]))
     r.reach("left", [0.62, 0.30, 0.95])
@@ -141,7 +141,7 @@ def test_hung_mass_reads_its_weight(tmp_path, mass):
     d1 = ModelDirective(add_model=AddModel(name="test_mass", file=f"file://{path}"))
     d2 = ModelDirective(add_weld=AddWeld(parent="left_hand::sdh_grasp", child="test_mass::mass",
                                          X_PC=Transform()))
-    s = Scenario(book=False, arms=["left"], directives=list(scene) + [d1, d2])
+    s = Scenario(add_object=False, arms=["left"], directives=list(scene) + [d1, d2])
     r = Rig(s)
     r.reach("left", [0.45, 0.36, 1.0])
     r.advance(2.5)
@@ -155,9 +155,9 @@ def test_hung_mass_reads_its_weight(tmp_path, mass):
 def test_camera_sees_yaw_modulo_half_turn():
     for yaw, expect in [(30.0, 30.0), (210.0, 30.0), (-100.0, 80.0)]:
         s = Scenario(arms=["left"])
-        s.book_placement = dc.replace(s.book_placement, yaw_deg=yaw)
+        s.object_placement = dc.replace(s.object_placement, yaw_deg=yaw)
         r = Rig(s)
-        seen = r.out("book.visible_pose")
+        seen = r.out("object.visible_pose")
         assert np.rad2deg(seen[3]) == pytest.approx(expect, abs=1e-6)
         plant = r.station.GetSubsystemByName("plant")
         X = plant.EvalBodyPoseInWorld(plant.GetMyContextFromRoot(r.ctx),

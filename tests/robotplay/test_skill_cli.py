@@ -9,8 +9,8 @@ def test_skill_json(capsys):
     assert main(["skill", "--name", "poke", "--state", "open", "--seed", "3", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["healthy"] and out["kind"] == "sensing"
-    assert abs(((out["book_yaw_before_deg"] - 180) + 180) % 360 - 180) < 6  # ±5° pose noise
-    assert out["book_state_after"] == "open"
+    assert abs(((out["object_yaw_before_deg"] - 180) + 180) % 360 - 180) < 6  # ±5° pose noise
+    assert out["object_state_after"] == "open"
     assert out["log_samples"]["right"] > 50
 
 

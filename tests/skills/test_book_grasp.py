@@ -9,14 +9,14 @@ import pytest
 from models.book import BookParams
 from skills.book_grasp import run_trial
 from skills.library import get_skill
-from skills.sampling import BookDraw
+from skills.sampling import ObjectDraw
 from tasks import load_task
 
 TASK = load_task("book_grasp")
 
 
 def trial(state, book, noise=(0.0, 0.0, 0.0)):
-    return run_trial(TASK, state, BookDraw(book, *noise))
+    return run_trial(TASK, state, ObjectDraw(book, *noise))
 
 
 def test_book_grasp_is_a_data_skill_on_camera_and_forces():

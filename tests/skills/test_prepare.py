@@ -20,9 +20,9 @@ def world(default_scenario):
 
 
 def book_state(w):
-    X = w.book_pose()
+    X = w.object_pose()
     tilt = np.degrees(np.arccos(np.clip(X.rotation().matrix()[2, 2], -1.0, 1.0)))
-    return X.translation().copy(), w.book_yaw_deg(), float(tilt)
+    return X.translation().copy(), w.object_yaw_deg(), float(tilt)
 
 
 def assert_flat_on_table(w, p0=None, max_drift=0.03):
@@ -77,7 +77,7 @@ def test_shipped_preparatory_skills():
 @pytest.mark.parametrize("reobserve", [False, True])
 def test_reobserve_rereads_camera(world, reobserve):
     """A phase with reobserve re-reads the object pose; without it the first reading stays."""
-    x0, y0 = world.book_pose().translation()[:2]
+    x0, y0 = world.object_pose().translation()[:2]
     prog = Program([
         Phase(name="wait", duration=0.2, arms={"left": ArmTarget(hold=True)}),
         Phase(name="go", duration=0.3, reobserve=reobserve,
@@ -86,7 +86,7 @@ def test_reobserve_rereads_camera(world, reobserve):
     d = world.driver
     d.start(world._driver_ctx, prog)
     world.simulator.AdvanceTo(world.context.get_time() + 0.05)  # object read at the first tick
-    world.set_book_pose(x0, y0 + 0.05, 0.0)  # the supervisor moves the book
+    world.set_object_pose(x0, y0 + 0.05, 0.0)  # the supervisor moves the book
     world.simulator.AdvanceTo(world.context.get_time() + 0.6)
     m = d.memory(world._driver_ctx)
     assert m["done"]

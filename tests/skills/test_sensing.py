@@ -18,16 +18,16 @@ HELD = load_task("book_grasp").reward.held
 
 def world_at(yaw: float) -> World:
     s = load_scenario()
-    s.book_placement = dc.replace(s.book_placement, yaw_deg=yaw)
+    s.object_placement = dc.replace(s.object_placement, yaw_deg=yaw)
     return World(s, BookParams())
 
 
 def run(name: str, yaw: float):
     w = world_at(yaw)
-    y0 = w.book_yaw_deg()
+    y0 = w.object_yaw_deg()
     res = get_skill(name).run(w)
     assert res.healthy, res.reason
-    drift = abs((w.book_yaw_deg() - y0 + 180) % 360 - 180)
+    drift = abs((w.object_yaw_deg() - y0 + 180) % 360 - 180)
     return res, drift
 
 

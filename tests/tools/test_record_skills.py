@@ -25,7 +25,7 @@ def test_every_skill_is_recorded_and_the_grasp_also_fails_once():
 
 def test_index_links_each_recording(tmp_path):
     rows = [{"skill": "book_grasp", "kind": "complex", "state": s, "sim_seconds": 32.0,
-             "book_yaw_before_deg": 0.0, "book_yaw_after_deg": 1.0, "book_state_after": s,
+             "object_yaw_before_deg": 0.0, "object_yaw_after_deg": 1.0, "object_state_after": s,
              "reward_success": s == "binding", "healthy": True, "reason": "",
              "recording": str(tmp_path / f"book_grasp_{s}.html")} for s in ("binding", "open")]
     page = _tool().write_index(tmp_path, rows, seed=3).read_text()
