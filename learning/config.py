@@ -58,9 +58,17 @@ class PlayConfig:
 
     @classmethod
     def for_task(cls, task, **fields) -> PlayConfig:
-        """A config whose learning parameters default to ``task.learning``."""
+        """A config whose learning parameters default to ``task.learning``, its database
+        mode to ``robot`` when the task has a ``robot_preparation`` (else ``supervisor``);
+        ``robot`` mode for a task without one is an error."""
         base = {k: getattr(task.learning, k) for k in LEARNING_FIELDS}
-        return cls.from_dict({"task": task.name, **base, **fields})
+        base["db_mode"] = "robot" if task.robot_preparation else "supervisor"
+        cfg = cls.from_dict({"task": task.name, **base, **fields})
+        if cfg.db_mode == "robot" and not task.robot_preparation:
+            raise PlayError(f"play config: db_mode: task {task.name!r} has no "
+                            "robot_preparation: the supervisor must prepare its states "
+                            "(--mode supervisor)")
+        return cfg
 
     def validate(self) -> PlayConfig:
         def bad(field: str, why: str):
