@@ -217,6 +217,7 @@ def validate_task(t: Task, where: str = "task") -> Task:
         bad("world.ranges", sorted(w.ranges), f"unknown range field ({e})")
     except ValueError as e:
         bad("world.ranges", sorted(w.ranges), str(e))
+    _check_range_bounds(w, bad)
     p = w.placement
     if not (math.isfinite(p.x) and math.isfinite(p.y)):
         bad("world.placement", [p.x, p.y], "must be finite")
@@ -269,6 +270,23 @@ def validate_task(t: Task, where: str = "task") -> Task:
     if not 0.0 <= f.failure <= 1.0:
         bad("fake.failure", f.failure, "not in [0, 1]")
     return t
+
+
+def _check_range_bounds(w: WorldSpec, bad) -> None:
+    """Each range bound must make a valid object on its own (the other parameters at their
+    defaults): a box height of 1 cm fails here, naming the field, not mid-experiment."""
+    from models.objects import object_kind
+
+    params = object_kind(w.object).params
+    names = {f.name for f in dc.fields(params)}
+    for field, pair in w.ranges.items():
+        if field not in names:
+            continue  # a derived range (e.g. the book's spine_radius_fraction)
+        for v in pair:
+            try:
+                params(**{field: float(v)})
+            except ValueError as e:
+                bad(f"world.ranges.{field}", list(pair), f"out of range: {e}")
 
 
 def _load(where: str, **source) -> Task:

@@ -173,7 +173,7 @@ class PlacedThresholds:
     """
 
     arm: str = "right"
-    max_force_N: float = 1.0
+    max_force_N: float = 0.3
     hold_seconds: float = 0.5
     inset_m: float = 0.005
     below_rim_m: float = 0.005

@@ -6,7 +6,15 @@ import dataclasses as dc
 import numpy as np
 import pytest
 
-from tasks.vocabulary import RewardThresholds, held_reward, is_holding, state_of_yaw, wrap_deg
+from tasks.vocabulary import (
+    PlacedThresholds,
+    RewardThresholds,
+    held_reward,
+    is_holding,
+    placed_reward,
+    state_of_yaw,
+    wrap_deg,
+)
 
 RATE = 100.0
 
@@ -109,3 +117,45 @@ def test_yaw_wrap_and_state_labelling():
 def test_thresholds_validation_names_the_field(field, value):
     with pytest.raises(ValueError, match=f"reward.{field}"):
         dc.replace(TH, **{field: value}).validate()
+
+
+# ---- the placed-in-box reward ---------------------------------------------------------------
+def _placed_log(force_N: float) -> dict:
+    t = np.linspace(0.0, 0.8, 81)
+    F = np.tile([0.0, 0.0, force_N], (81, 1))
+    return {"right": {"t": t, "F": F, "T": np.zeros((81, 3)), "P": np.zeros((81, 3))}}
+
+
+def _views(item_xyz, yaw=0.0, up=1.0):
+    # a 12 x 18 x 4.5 cm box on a table at z = 0.75, centred at (0.58, 0)
+    return {"object": [0.58, 0.0, 0.75, yaw], "object_size": [0.12, 0.18, 0.045],
+            "object_up": up, "item": [*item_xyz, 0.0]}
+
+
+def test_placed_reward_scripted_success_and_failures():
+    th = PlacedThresholds()
+    ok = placed_reward(_placed_log(0.02), _views([0.60, 0.05, 0.775]), th)
+    assert ok.success and ok.details["below_rim_m"] == pytest.approx(0.02)
+    # on the lid (above the rim), beside the box, still in the hand, box upside down
+    on_lid = placed_reward(_placed_log(0.02), _views([0.58, 0.0, 0.815]), th)
+    assert not on_lid.success and "above the rim" in on_lid.reason
+    beside = placed_reward(_placed_log(0.02), _views([0.58, 0.12, 0.767]), th)
+    assert not beside.success and "outside" in beside.reason
+    held = placed_reward(_placed_log(0.98), _views([0.58, 0.0, 0.775]), th)
+    assert not held.success and "not let go" in held.reason
+    tipped = placed_reward(_placed_log(0.02), _views([0.58, 0.0, 0.775], up=-1.0), th)
+    assert not tipped.success and "upright" in tipped.reason
+
+
+def test_placed_reward_uses_the_box_frame_yaw():
+    th = PlacedThresholds()
+    # 7 cm along world y is inside the 18 cm side at yaw 0, outside the 12 cm side at 90 deg
+    assert placed_reward(_placed_log(0.0), _views([0.58, 0.07, 0.775]), th).success
+    turned = placed_reward(_placed_log(0.0), _views([0.58, 0.07, 0.775], yaw=np.pi / 2), th)
+    assert not turned.success and turned.details["item_u_m"] == pytest.approx(0.07)
+
+
+def test_placed_reward_needs_the_camera_views():
+    with pytest.raises(ValueError, match="item"):
+        placed_reward(_placed_log(0.0), {"object": [0, 0, 0, 0], "object_size": [1, 1, 1],
+                                         "object_up": 1.0}, PlacedThresholds())
