@@ -1,13 +1,15 @@
-"""Record every shipped skill to standalone MeshCat HTML, with an index page.
+"""Record every skill of a task to standalone MeshCat HTML, with an index page per task.
 
-    .venv/bin/python tools/record_skills.py [--task book_grasp] [--out out/recordings]
-        [--seed 0] [--workers 2]
+    .venv/bin/python tools/record_skills.py [--task book_grasp --task box_place]
+        [--out out/recordings] [--seed 0] [--workers 2]
 
-Each skill runs on the same seeded random object of the task in the task's first state (the
-book: binding towards the robot); the task's first sensing action and its complex skill
-also run from the state half-way round (the book: ``open``; the slide's other profile, the
-grasp's failure). The index lists what each run measured (yaw before/after, the
-force-measured reward) beside its recording. Open ``OUT/index.html`` in a browser (works offline).
+Each of the task's skills runs on the same seeded random object in the task's first state
+(the book: binding towards the robot; the box: open); the task's first sensing action and
+its complex skill also run from the state half-way round (the book: ``open``; the slide's
+other profile, the grasp's failure). A task with two states (the box) runs every skill from
+both (flip taking the lid off, the bar left on the lid). The index lists what each run
+measured (yaw and state before/after, the measured reward) beside its recording. Open
+``OUT/<task>/index.html`` in a browser (works offline).
 """
 
 from __future__ import annotations
@@ -21,12 +23,11 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 def runs(task) -> list[tuple[str, str]]:
-    from skills.library import skill_names
-
     first, other = task.state_names[0], task.state_names[len(task.states) // 2]
-    extra = {task.sensing[0], task.complex_skill}
+    names = [*task.skills(), "weigh"]
+    extra = set(names) if len(task.states) == 2 else {task.sensing[0], task.complex_skill}
     out = []
-    for name in skill_names():
+    for name in dict.fromkeys(names):
         out += [(name, first)] + ([(name, other)] if name in extra else [])
     return out
 
@@ -54,7 +55,7 @@ def write_index(out: Path, results: list[dict], seed: int) -> Path:
     page = ("<!doctype html><meta charset='utf-8'><title>robotplay skill recordings</title>"
             "<style>body{font-family:sans-serif}td,th{padding:2px 10px;text-align:left}"
             "</style><h1>robotplay: one recording per skill</h1>"
-            f"<p>Randomised book of seed {seed}; made by <code>tools/record_skills.py</code>."
+            f"<p>Randomised object of seed {seed}; made by <code>tools/record_skills.py</code>."
             "</p><table><tr>" + "".join(f"<th>{h}</th>" for h in head) + "</tr>"
             + "".join(_row(r) for r in results) + "</table>")
     path = out / "index.html"
@@ -66,20 +67,21 @@ def main(argv=None) -> int:
     from robotplay.parallel import run_tasks
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--task", default="book_grasp")
+    ap.add_argument("--task", action="append", help="task (repeatable; default book_grasp)")
     ap.add_argument("--out", default="out/recordings")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--workers", type=int, default=1)
     a = ap.parse_args(argv)
-    out = Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
     from tasks import load_task
 
-    task = load_task(a.task)
-    results = run_tasks(_record, [(n, task, s, a.seed, str(out)) for n, s in runs(task)],
-                        a.workers, "recordings")
-    (out / "runs.json").write_text(json.dumps(results, indent=1))
-    print(f"wrote {len(results)} recordings; open {write_index(out, results, a.seed)}")
+    for name in a.task or ["book_grasp"]:
+        task = load_task(name)
+        out = Path(a.out) / task.name
+        out.mkdir(parents=True, exist_ok=True)
+        results = run_tasks(_record, [(n, task, s, a.seed, str(out)) for n, s in runs(task)],
+                            a.workers, f"{task.name} recordings")
+        (out / "runs.json").write_text(json.dumps(results, indent=1))
+        print(f"wrote {len(results)} recordings; open {write_index(out, results, a.seed)}")
     return 0
 
 

@@ -13,14 +13,17 @@ def _tool():
     return mod
 
 
-def test_every_skill_is_recorded_and_the_grasp_also_fails_once():
-    from skills.library import skill_names
+def test_every_skill_of_a_task_is_recorded_and_the_complex_skill_also_fails_once():
     from tasks import load_task
 
-    runs = _tool().runs(load_task("book_grasp"))
-    assert {n for n, _ in runs} == set(skill_names())
+    book = load_task("book_grasp")
+    runs = _tool().runs(book)
+    assert {n for n, _ in runs} == {*book.skills(), "weigh"}
     assert ("book_grasp", "binding") in runs and ("book_grasp", "open") in runs
     assert ("slide", "open") in runs and ("poke", "open") not in runs
+    box = _tool().runs(load_task("box_place"))
+    assert ("flip", "closed") in box and ("place_in_box", "open") in box
+    assert ("place_in_box", "closed") in box and ("book_grasp", "open") not in box
 
 
 def test_index_links_each_recording(tmp_path):
