@@ -54,7 +54,7 @@ def test_poke_meets_the_lid_early_and_goes_deep_into_the_open_box(pokes):
     top = BoxParams().top_z()
     z_closed = float(np.median(pokes["closed"]["P"][:, 2]))
     z_open = float(np.median(pokes["open"]["P"][:, 2]))
-    assert z_closed == pytest.approx(top + 0.006, abs=0.004)  # the 6 mm tip on the lid
+    assert z_closed == pytest.approx(top + 0.012, abs=0.004)  # the 12 mm tip on the lid
     assert z_closed - z_open > 0.02  # the finger went down into the box
     # both pressed on something (the poke's 3 N feed-forward is met by a contact)
     for log in pokes.values():
