@@ -30,10 +30,18 @@ N = 40  # samples per fake log
 WEIGH = "weigh"
 
 
-def fake_box_views(inside: bool) -> dict:
-    """Camera views of a nominal upright box with the item inside it or on its lid."""
+def fake_views(task, ok: bool) -> dict:
+    """Camera views after a placement: the box task's bar inside the box or on its lid; a
+    book inside the bin or beside it; a book standing at the wall or lying flat."""
+    measure, fs = task.reward.measure, task.reward.furniture
+    if measure == "in_bin":
+        return {"object": [fs.x, fs.y + (0.0 if ok else 0.5), fs.z + 0.02, 0.0],
+                "object_size": [0.17, 0.24, 0.03], "object_up": 1.0}
+    if measure == "stands_at_wall":
+        return {"object": [fs.x - 0.03, fs.y, 0.83, 0.0], "object_size": [0.17, 0.24, 0.03],
+                "object_up": 0.05 if ok else 1.0}
     return {"object": [0.58, 0.0, 0.75, 0.0], "object_size": [0.125, 0.18, 0.045],
-            "object_up": 1.0, "item": [0.58, 0.0, 0.775 if inside else 0.82, 0.0]}
+            "object_up": 1.0, "item": [0.58, 0.0, 0.775 if ok else 0.82, 0.0]}
 
 
 @dc.dataclass(frozen=True)
@@ -44,9 +52,18 @@ class FakeRobotFactory:
     diverge_skill: str = ""  # default: the task's complex skill
     noise: float = 0.15
     without: tuple[str, ...] = ()  # skills this robot lacks (an incomplete library)
+    subtasks: tuple = ()  # the grasp tasks of a placement (their skills and fake models)
 
     def available_skills(self) -> set[str]:
-        return {*self.task.skills(), WEIGH} - set(self.without)
+        names = {*self.task.skills(), WEIGH, *(s for t in self.subtasks for s in t.skills())}
+        return names - set(self.without)
+
+    def owner(self, skill: str):
+        """The task whose fake model a skill follows: this task's, else a grasp task's."""
+        for t in (self.task, *self.subtasks):
+            if skill in t.skills():
+                return t
+        return self.task
 
     def probe_arms(self, action: str) -> tuple[str, ...]:
         return (self.task.reward.held.arm,)
@@ -68,11 +85,13 @@ class FakeRobot:
         self.record = record
         self.diverge = diverge
         self.steps: list[str] = []
+        self.held: str | None = None  # the grip when a grasp left the object in the hand
 
     # experimenter / supervisor
     def place(self, state: str, rng: np.random.Generator) -> None:
         noise = self.task.world.placement.yaw_noise_deg
         self.state = self.task.state(state).name
+        self.held = None  # on the table
         self.yaw = self.task.state(state).yaw_deg + float(rng.uniform(-noise, noise))
         self.steps.append(f"place {state}")
 
@@ -120,25 +139,41 @@ class FakeRobot:
             return SkillRun(name, {}, False, "simulation diverged: velocity above 50", 0.4)
         zero = np.zeros(N)
         s = np.linspace(0.0, 1.0, N)
-        if name in task.sensing:
+        owner = self.f.owner(name)
+        if name in owner.sensing:
             log = self._log(self._profile(name), zero, zero)
-        elif name == task.complex_skill:
-            ok = (self.state in task.fake.success_states
-                  and self.rng.random() >= task.fake.failure)
-            if task.reward.measure == "placed_in_box":  # let go; the camera: in or on top
-                return SkillRun(name, self._log(zero, zero, zero), True, "", 2.0, 0.0,
-                                views_after=fake_box_views(ok))
-            lift = np.clip((s - 0.3) * 0.25, 0.0, 0.1)
-            force = np.where(s > 0.3, 5.0 if ok else 0.2, 0.0)
-            log = self._log(force, zero, lift)
+        elif name == owner.complex_skill:
+            return self._complex(owner, name, s, zero)
         elif name == WEIGH:
-            log = self._log(zero, zero, zero)
+            log = self._log(np.full(N, 5.0 if self.held else 0.0), zero, zero)
         else:  # a preparatory skill
             before = self.state
-            self.state = task.fake.transitions.get(name, {}).get(self.state, self.state)
+            self.state = owner.fake.transitions.get(name, {}).get(self.state, self.state)
             if self.state in task.state_names and self.state != before:
                 self.yaw = task.state(self.state).yaw_deg + float(self.rng.uniform(-2, 2))
             log = self._log(zero, np.sin(np.pi * s), zero)
+        return SkillRun(name, log, True, "", 2.0, 0.0, object_log=log)
+
+    def _complex(self, owner, name: str, s: np.ndarray, zero: np.ndarray) -> SkillRun:
+        """A complex skill: a grasp holds the object with the state's grip; a skill that
+        requires a grasp succeeds with the object held in one of its grips, and lets go."""
+        fake = owner.fake
+        lucky = self.rng.random() >= fake.failure
+        if owner.requires_grasp:
+            ok = lucky and self.held is not None and (
+                not fake.success_grips or self.held in fake.success_grips)
+            self.held = None
+        else:
+            ok = lucky and self.state in fake.success_states
+            if ok and owner.produces_grasp:
+                self.held = fake.grips.get(self.state, "held")
+        measure = owner.reward.measure
+        if measure in ("placed_in_box", "in_bin", "stands_at_wall"):  # let go; the cameras
+            return SkillRun(name, self._log(zero, zero, zero), True, "", 2.0, 0.0,
+                            views_after=fake_views(owner, ok))
+        lift = np.clip((s - 0.3) * 0.25, 0.0, 0.1)
+        force = np.where(s > 0.3, 5.0 if ok else 0.2, 0.0)
+        log = self._log(force, zero, lift)
         return SkillRun(name, log, True, "", 2.0, 0.0, object_log=log)
 
     def reward(self, run: SkillRun) -> Reward:

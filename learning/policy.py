@@ -16,14 +16,21 @@ def dominant_sensing(ecm: ECM) -> str:
     return max(probs, key=probs.__getitem__)
 
 
+def not_holding(ecm: ECM) -> bool | None:
+    """The weighing result to read a learned policy with: a skill that requires a grasp is
+    read for an object not yet held (held, it runs directly); others take none."""
+    return False if ecm.requires_grasp else None
+
+
 def learned_mapping(ecm: ECM, sensing: str | None = None) -> dict[str, str | None]:
     """Each state of ``sensing`` (default: the dominant one) -> most probable preparation
     (None while all its preparations are equally likely: a state not learned yet)."""
     sensing = sensing or dominant_sensing(ecm)
     out: dict[str, str | None] = {}
     for s in ecm.states(sensing):
-        p = ecm.probabilities(sensing, s)
-        out[s] = ecm.best_preparatory(sensing, s) if max(p.values()) > min(p.values()) \
+        p = ecm.probabilities(sensing, s, holding=not_holding(ecm))
+        out[s] = ecm.best_preparatory(sensing, s, holding=not_holding(ecm)) \
+            if max(p.values()) > min(p.values()) \
             else None
     return out
 

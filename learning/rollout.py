@@ -25,7 +25,9 @@ from learning.classifiers import TrainedSensing
 from learning.config import PlayConfig, rollout_seeds
 from learning.ecm import ECM, Walk
 from learning.robot import RobotFactory
-from tasks.vocabulary import SkillRun
+from tasks.vocabulary import SkillRun, is_holding
+
+WEIGH = "weigh"  # the sensing action of the grasp gate
 
 
 @dc.dataclass
@@ -50,6 +52,7 @@ class RolloutRecord:
     wall_seconds: float = 0.0
     exploration: list[str] = dc.field(default_factory=list)  # an active agent's bored path
     composite: str | None = None  # a composite clip the active agent made in this roll-out
+    holding: bool | None = None  # the grasp gate's weighing (tasks that require a grasp)
     logs: dict = dc.field(default_factory=dict, repr=False)  # "sensing"/"complex" -> log
 
     def meta(self) -> dict:
@@ -129,15 +132,21 @@ def rollout(index: int, ecm: ECM, trained: dict[str, TrainedSensing],
             return label
 
         try:
+            holding = None
+            if ecm.requires_grasp:  # the grasp gate: weigh first
+                w = run(WEIGH)
+                holding = is_holding(w.log, task.reward.held)
+                rec.holding = holding
             if agent is not None and not greedy:
                 walk = _active_walk(agent, perceive, run, rec)
             elif greedy:
                 probs = ecm.probabilities()
                 sensing = max(probs, key=probs.__getitem__)
                 label = perceive(sensing)
-                walk = Walk(sensing, label, ecm.best_preparatory(sensing, label))
+                walk = Walk(sensing, label,
+                            ecm.best_preparatory(sensing, label, holding=holding))
             else:
-                walk = ecm.walk(perceive)
+                walk = ecm.walk(perceive, holding=holding)
             rec.preparatory = walk.preparatory
             say("preparatory", {"preparatory": walk.preparatory})
             parts = agent.expand(walk.preparatory) if agent is not None and \
@@ -211,8 +220,10 @@ def replay(record: RolloutRecord, factory: RobotFactory, task, config: PlayConfi
     success, healthy = False, True
     try:
         robot.place(record.prepared_state, rng)
-        for name in [step["skill"] for step in record.steps]:  # every skill, in order
-            r = robot.run_skill(name)
+        base = getattr(robot, "base", robot)  # raw skills: a learned sub-skill's parts
+        names = [p["skill"] for step in record.steps for p in (step.get("parts") or [step])]
+        for name in names:  # every skill, in order
+            r = base.run_skill(name)
             if not r.healthy:
                 healthy = False
                 break

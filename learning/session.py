@@ -66,7 +66,8 @@ class PlayOutcome:
 def check_skills(task, config: PlayConfig, available: set[str]) -> None:
     """Raise PlayError naming every skill of the task missing from the skill library, or a
     robot-prepared database for a task whose states the robot cannot prepare."""
-    missing = [s for s in task.skills() if s not in available]
+    needed = [*task.skills(), *(["weigh"] if task.requires_grasp else [])]
+    missing = [s for s in needed if s not in available]
     if missing:
         raise PlayError(f"task {task.name!r}: skill(s) {missing} not in the skill library "
                         f"(has {sorted(available)})")
@@ -111,13 +112,23 @@ def build_database(task, config: PlayConfig, factory: RobotFactory, store: PlayS
 def play(task, config: PlayConfig, factory: RobotFactory, store: PlayStore, *,
          runner: Runner = serial_runner, workers: int = 1, progress: bool | None = None,
          on_rollout: Callable[[RolloutRecord, ECM], None] | None = None,
-         stop_after: int | None = None, record_dir: str | None = None) -> PlayOutcome:
+         stop_after: int | None = None, record_dir: str | None = None,
+         subskills: dict | None = None) -> PlayOutcome:
     """Run (or continue) a play session; everything is committed to ``store`` as it exists.
 
     ``stop_after``: return after this many new roll-outs (tests; the session can be
     continued). ``record_dir``: record the first and the last planned roll-out live into
-    ``record_dir/rollout_first.html`` / ``rollout_last.html`` (meta ``recordings``)."""
+    ``record_dir/rollout_first.html`` / ``rollout_last.html`` (meta ``recordings``).
+    ``subskills``: for a task that requires a grasp, the learned grasp skills
+    ({name: :class:`learning.hierarchy.SubSkill`}) that join its ECM (meta ``joined``)."""
     config.validate()
+    if task.requires_grasp:
+        if config.agent != "ps":
+            raise PlayError(f"task {task.name!r} requires a grasp: the grasp gate runs with "
+                            f"the PS agent only (not {config.agent!r})")
+        from learning.hierarchy import HierarchyFactory
+
+        factory = HierarchyFactory(factory, dict(subskills or {}))
     check_skills(task, config, factory.available_skills())
     wall = dict(store.get_meta("wall_seconds", {}) or {})
 
@@ -131,6 +142,14 @@ def play(task, config: PlayConfig, factory: RobotFactory, store: PlayStore, *,
         t0 = time.perf_counter()
         trained = train_sensing(store.samples(), task, config, factory.probe_arms)
         ecm = init_ecm(task, config, trained)
+        if task.requires_grasp:
+            from learning.hierarchy import join_subskills
+
+            joined = join_subskills(ecm, factory.subskills)
+            if not joined:
+                raise PlayError(f"task {task.name!r} requires a grasp, but none of its grasp "
+                                f"skills {task.grasps} has been learned")
+            store.set_meta("joined", joined)
         wall["training"] = time.perf_counter() - t0
         store.save_training(trained, ecm)
         store.set_meta("wall_seconds", wall)

@@ -11,7 +11,8 @@ import argparse
 import importlib
 import sys
 
-COMMANDS = ("tasks", "station", "skill", "sense_study", "converge", "play", "execute", "demo")
+COMMANDS = ("tasks", "station", "skill", "sense_study", "converge", "play", "hierarchy",
+            "execute", "demo")
 
 
 class UserError(Exception):

@@ -12,6 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
+from learning.policy import not_holding
+
 COLORS = ("tab:red", "tab:blue", "tab:green", "tab:orange", "tab:purple", "tab:brown")
 
 
@@ -75,7 +77,7 @@ def plot_ecm(ecm, path: Path) -> None:
         for st in ecm.states(s):
             ax.plot(*zip(pos[("s", s)], pos[("o", s, st)], strict=True), color="0.5", lw=1,
                     ls=":", zorder=1)
-            for p, prob in ecm.probabilities(s, st).items():
+            for p, prob in ecm.probabilities(s, st, holding=not_holding(ecm)).items():
                 edge(("o", s, st), ("p", p), prob, "tab:orange", max(0.2, root[s]))
 
     def node(key, text, color):
@@ -87,8 +89,9 @@ def plot_ecm(ecm, path: Path) -> None:
     for s in sensing:
         node(("s", s), f"{s}\np={root[s]:.2f}", "lightblue")
     for s, st in states:
-        probs = ecm.probabilities(s, st)
-        best = ecm.best_preparatory(s, st) if max(probs.values()) > min(probs.values()) \
+        probs = ecm.probabilities(s, st, holding=not_holding(ecm))
+        best = ecm.best_preparatory(s, st, holding=not_holding(ecm)) \
+            if max(probs.values()) > min(probs.values()) \
             else "?"
         node(("o", s, st), f"{st}\n→{best}", "lightyellow")
     for p in preps:
@@ -226,3 +229,44 @@ def plot_convergence(params,
     path_b = out / f"{prefix}_rollouts.png"
     fig.savefig(path_b, dpi=120)
     return path_a, path_b
+
+
+def plot_hierarchy(doc: dict, path: Path) -> Path:
+    """Fig. 6 of the paper: each goal above the grasps it may use; an edge's width is the
+    probability (mean over the goal's perceptual states) that the goal chooses that grasp,
+    each node labelled with its success over the last 20 roll-outs."""
+    tasks = doc["tasks"]
+    goals = [g for g in doc["goals"] if g in tasks]
+    grasps = list(dict.fromkeys(g for t in goals for g in tasks[t].get("grasps", [])))
+    fig, ax = _figure(max(5.0, 2.6 * max(len(goals), len(grasps))), 4.2)
+    xs = {n: (i + 0.5) / max(len(row), 1) for row in (goals, grasps)
+          for i, n in enumerate(row)}
+    ys = {**dict.fromkeys(goals, 1.0), **dict.fromkeys(grasps, 0.0)}
+
+    def label(name: str) -> str:
+        t = tasks.get(name, {})
+        if "skipped" in t:
+            return f"{name}\n(not learned: skipped)"
+        mark = "learned" if t.get("learned") else "not learned"
+        return f"{name}\n{t.get('success_last_20', 0.0):.2f} over last 20, {mark}"
+
+    for goal in goals:
+        probs = tasks[goal].get("probabilities", {})
+        for g in tasks[goal].get("grasps", []):
+            skill = tasks.get(g, {}).get("complex_skill", g)
+            p = float(np.mean([row.get(skill, 0.0) for row in probs.values()])) if probs \
+                else 0.0
+            ax.plot([xs[goal], xs[g]], [ys[goal], ys[g]], color="tab:orange",
+                    lw=0.5 + 9.0 * p, alpha=0.3 + 0.7 * p, zorder=1)
+            ax.text(0.7 * xs[goal] + 0.3 * xs[g], 0.7, f"{p:.2f}", ha="center", va="center",
+                    fontsize=9, bbox={"fc": "white", "ec": "none", "alpha": 0.8})
+    for n in [*goals, *grasps]:
+        ax.text(xs[n], ys[n], label(n), ha="center", va="center", fontsize=9, zorder=2,
+                bbox={"boxstyle": "round", "fc": "#e8f0fa" if n in goals else "#fdf0e0"})
+    ax.set_xlim(-0.05, 1.05)
+    ax.set_ylim(-0.35, 1.35)
+    ax.axis("off")
+    ax.set_title("placements (top) and the learned grasps they use", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    return Path(path)

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from learning.policy import dominant_sensing, learned_mapping, success_curve
+from learning.policy import dominant_sensing, learned_mapping, not_holding, success_curve
 
 SUMMARY_KEYS = ("task", "rollouts_done", "success_last_20", "learned", "learned_at_rollout",
                 "dominant_sensing", "learned_mapping", "sensing", "unhealthy_rollouts",
@@ -22,7 +22,8 @@ def build_summary(task, cfg, store, session_seconds: float | None = None) -> dic
     dom = dominant_sensing(ecm)
     wall = dict(store.get_meta("wall_seconds", {}) or {})
     wall_total = sum(v for k, v in wall.items() if k in ("database", "training", "rollouts"))
-    probs = {s: {p: round(v, 4) for p, v in ecm.probabilities(dom, s).items()}
+    probs = {s: {p: round(v, 4) for p, v in
+                 ecm.probabilities(dom, s, holding=not_holding(ecm)).items()}
              for s in ecm.states(dom)}
     perceived = [r for r in rolls if r.predicted_state is not None]
     failures: dict[str, int] = {}

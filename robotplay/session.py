@@ -144,15 +144,17 @@ def runner_for(ray: str | None):
 
 def play_session(task, cfg, factory, store, out: Path, *, workers: int = 1,
                  ray: str | None = None, progress: bool | None = None, record: bool = True,
-                 stop_after: int | None = None) -> dict:
-    """Run/continue the session in ``store``; write the report and recordings into ``out``."""
+                 stop_after: int | None = None, subskills: dict | None = None) -> dict:
+    """Run/continue the session in ``store``; write the report and recordings into ``out``.
+    ``subskills``: the learned grasps of a task that requires one (skill hierarchies)."""
     from learning.session import play
     from robotplay.report import write_report
 
     t0 = time.perf_counter()
     out.mkdir(parents=True, exist_ok=True)
     play(task, cfg, factory, store, runner=runner_for(ray), workers=workers,
-         progress=progress, stop_after=stop_after, record_dir=str(out) if record else None)
+         progress=progress, stop_after=stop_after, record_dir=str(out) if record else None,
+         subskills=subskills)
     if record:
         make_recordings(task, cfg, factory, store, out, workers=workers, ray=ray,
                         progress=progress)

@@ -51,3 +51,4 @@ fake:
   sensing: {slide: [0, 1, 2, 3], poke: [0, 1, 0, 1], press: [0, 0, 0, 0]}
   success_states: [binding]
   failure: 0.02
+  grips: {binding: spine}  # it holds the book by the binding (skill hierarchies)

@@ -20,11 +20,11 @@ import math
 from functools import cache
 from pathlib import Path
 
-from tasks.vocabulary import PlacedThresholds, RewardThresholds
+from tasks.vocabulary import FurnitureSpec, PlacedThresholds, RewardThresholds, StandThresholds
 
 TASKS_DIR = Path(__file__).resolve().parent
 OBJECTS = ("book", "box")  # models.objects.OBJECT_KINDS
-MEASURES = ("held_weight", "placed_in_box")
+MEASURES = ("held_weight", "placed_in_box", "in_bin", "stands_at_wall")
 LIDS = ("", "on", "off")
 
 
@@ -75,12 +75,16 @@ class RewardSpec:
     """Which measurement decides the complex skill's success, and its thresholds.
     ``held_weight``: the wrist reads a held object's load (``tasks.vocabulary.held_reward``,
     thresholds ``held``); ``placed_in_box``: the wrist is empty and the camera sees the item
-    inside the box below its rim (``tasks.vocabulary.placed_reward``, thresholds ``placed``).
-    Weighing always uses ``held``."""
+    inside the box below its rim (``tasks.vocabulary.placed_reward``, thresholds ``placed``);
+    ``in_bin``: the wrist is empty and the camera sees the object inside the fixed bin
+    ``furniture``; ``stands_at_wall``: the wrist is empty and the object stands upright at
+    the fixed wall ``furniture`` (thresholds ``stand``). Weighing always uses ``held``."""
 
     measure: str = "held_weight"
     held: RewardThresholds = dc.field(default_factory=RewardThresholds)
     placed: PlacedThresholds = dc.field(default_factory=PlacedThresholds)
+    furniture: FurnitureSpec = dc.field(default_factory=FurnitureSpec)
+    stand: StandThresholds = dc.field(default_factory=StandThresholds)
 
 
 @dc.dataclass
@@ -110,13 +114,18 @@ class FakeModel:
     no complex skill succeeds in, e.g. a book turned upside down). ``sensing``: sensing
     action -> one group number per state (in ``states`` order): the action tells states of
     different groups apart and confuses those of one group. The complex skill succeeds in
-    ``success_states`` except with probability ``failure``.
+    ``success_states`` except with probability ``failure``. Hierarchies: a grasp-producing
+    task's successful complex skill leaves the object held with grip ``grips[state]``
+    (default ``held``); the complex skill of a task that requires a grasp succeeds only with
+    the object held, in one of ``success_grips`` (empty: any grip).
     """
 
     transitions: dict[str, dict[str, str]] = dc.field(default_factory=dict)
     sensing: dict[str, list[int]] = dc.field(default_factory=dict)
     success_states: list[str] = dc.field(default_factory=list)
     failure: float = 0.02
+    grips: dict[str, str] = dc.field(default_factory=dict)
+    success_grips: list[str] = dc.field(default_factory=list)
 
 
 @dc.dataclass
@@ -134,6 +143,9 @@ class Task:
     complex_skill: str = ""
     requires_grasp: bool = False
     produces_grasp: bool = False
+    # A task that requires a grasp: the grasp-producing tasks whose learned complex skills
+    # join its ECM as preparatory clips (skill hierarchies).
+    grasps: list[str] = dc.field(default_factory=list)
     reward: RewardSpec = dc.field(default_factory=RewardSpec)
     learning: LearningParams = dc.field(default_factory=LearningParams)
     fake: FakeModel = dc.field(default_factory=FakeModel)
@@ -173,8 +185,11 @@ class Task:
 
     def summary_line(self) -> str:
         grasp = " (requires a grasp)" if self.requires_grasp else ""
+        preps = ", ".join(self.preparatory)
+        if self.grasps:
+            preps = ", ".join([*self.preparatory, *(f"{g} (learned)" for g in self.grasps)])
         return (f"{self.name}: states {', '.join(self.state_names)}; sensing "
-                f"{', '.join(self.sensing)}; preparatory {', '.join(self.preparatory)}; "
+                f"{', '.join(self.sensing)}; preparatory {preps}; "
                 f"complex {self.complex_skill}{grasp}")
 
 
@@ -200,8 +215,18 @@ def validate_task(t: Task, where: str = "task") -> Task:
             bad(f"states[{i}].lid", s.lid, f"the {t.world.object} has no lid")
     for field in ("sensing", "preparatory"):
         v = getattr(t, field)
-        if not v or len(set(v)) != len(v) or not all(v):
+        empty_ok = field == "preparatory" and t.requires_grasp  # learned grasps only
+        if (not v and not empty_ok) or len(set(v)) != len(v) or not all(v):
             bad(field, v, "need at least one skill name, each once")
+    if t.requires_grasp and not t.grasps:
+        bad("grasps", t.grasps, "a task that requires a grasp names the grasp tasks whose "
+                                "learned skills prepare it")
+    if t.grasps and not t.requires_grasp:
+        bad("grasps", t.grasps, "only a task that requires a grasp has grasp tasks")
+    if t.requires_grasp and t.produces_grasp:
+        bad("produces_grasp", True, "a task cannot both require and produce the grasp")
+    if len(set(t.grasps)) != len(t.grasps) or t.name in t.grasps:
+        bad("grasps", t.grasps, "each grasp task once, not the task itself")
     if not t.complex_skill:
         bad("complex_skill", t.complex_skill, "missing")
     if t.complex_skill in t.preparatory or t.complex_skill in t.sensing:
@@ -211,6 +236,12 @@ def validate_task(t: Task, where: str = "task") -> Task:
         bad("world.object", w.object, f"unknown object (known: {list(OBJECTS)})")
     if t.reward.measure == "placed_in_box" and w.object != "box":
         bad("reward.measure", t.reward.measure, f"needs a box, not a {w.object}")
+    if t.reward.measure in ("in_bin", "stands_at_wall"):
+        fs = t.reward.furniture
+        if len(fs.size) != 3 or fs.size[1] <= 0 or fs.size[2] <= 0:
+            bad("reward.furniture.size", fs.size, "needs [sx, sy, height] with sy, height > 0")
+        if t.reward.measure == "in_bin" and fs.size[0] <= 0:
+            bad("reward.furniture.size", fs.size, "a bin needs an inner sx > 0")
     try:
         t.object_ranges()
     except TypeError as e:
@@ -234,6 +265,7 @@ def validate_task(t: Task, where: str = "task") -> Task:
     try:
         t.reward.held.validate("reward.held")
         t.reward.placed.validate("reward.placed")
+        t.reward.stand.validate("reward.stand")
     except ValueError as e:
         raise TaskError(f"{where}: {e}") from None
     lp = t.learning
@@ -267,6 +299,11 @@ def validate_task(t: Task, where: str = "task") -> Task:
     for s in f.success_states:
         if s not in names:
             bad("fake.success_states", s, f"unknown state (known: {list(names)})")
+    for s in f.grips:
+        if s not in names:
+            bad("fake.grips", s, f"unknown state (known: {list(names)})")
+    if f.grips and not t.produces_grasp:
+        bad("fake.grips", sorted(f.grips), "only a grasp-producing task leaves a grip")
     if not 0.0 <= f.failure <= 1.0:
         bad("fake.failure", f.failure, "not in [0, 1]")
     return t

@@ -41,6 +41,7 @@ class SkillRun:
     object_pose: list = dc.field(default_factory=list)
     object_log: HapticLog | None = None
     views_after: dict = dc.field(default_factory=dict)
+    parts: list = dc.field(default_factory=list)  # a learned skill's own runs (summaries)
 
     @property
     def sensed_log(self) -> HapticLog:
@@ -48,9 +49,13 @@ class SkillRun:
         return self.object_log if self.object_log is not None else self.log
 
     def summary(self) -> dict:
-        return {"skill": self.name, "healthy": self.healthy, "reason": self.reason,
-                "sim_seconds": round(self.sim_seconds, 3),
-                "wall_seconds": round(self.wall_seconds, 3)}
+        out = {"skill": self.name, "healthy": self.healthy, "reason": self.reason,
+               "sim_seconds": round(self.sim_seconds, 3),
+               "wall_seconds": round(self.wall_seconds, 3)}
+        if self.parts:  # a learned sub-skill: its runs and the choices it made
+            out["parts"] = list(self.parts)
+            out["choices"] = {k: v for k, v in self.events}
+        return out
 
 
 # ---- yaw ---------------------------------------------------------------------------------
@@ -231,13 +236,89 @@ def placed_reward(log: HapticLog, views: Mapping[str, list], th: PlacedThreshold
 def measured_reward(task, run: SkillRun) -> Reward:
     """The task's reward rule (``task.reward.measure``) applied to a complex skill's run;
     a run without the needed measurements, or an unhealthy one, is a failure with a reason."""
+    spec = task.reward
     try:
-        if task.reward.measure == "placed_in_box":
-            rew = placed_reward(run.log, run.views_after, task.reward.placed)
+        if spec.measure == "placed_in_box":
+            rew = placed_reward(run.log, run.views_after, spec.placed)
+        elif spec.measure == "in_bin":
+            rew = in_bin_reward(run.log, run.views_after, spec.furniture, spec.placed)
+        elif spec.measure == "stands_at_wall":
+            rew = stands_at_wall_reward(run.log, run.views_after, spec.furniture, spec.placed,
+                                        spec.stand)
         else:
-            rew = held_reward(run.log, task.reward.held)
+            rew = held_reward(run.log, spec.held)
     except ValueError as e:
         return Reward(False, f"no reward: {e}")
     if not run.healthy:
         return Reward(False, run.reason or "unhealthy run", rew.details)
     return rew
+
+
+# ---- placements with furniture: a bin, a wall ------------------------------------------------
+@dc.dataclass
+class FurnitureSpec:
+    """Fixed furniture a placement uses (world frame, m): for a bin the centre of its floor
+    (``x``, ``y``, ``z``), ``yaw_deg`` and inner ``size`` [sx, sy, rim height]; for a wall
+    the plane ``x`` of its robot-facing face (``y`` its centre, ``size`` [0, width, height])."""
+
+    x: float = 0.0
+    y: float = 0.0
+    z: float = 0.0
+    yaw_deg: float = 0.0
+    size: list[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])
+
+
+@dc.dataclass
+class StandThresholds:
+    """When a released object stands at a wall: the wrist is empty (``placed.max_force_N``
+    over ``placed.hold_seconds``), the object's tilt from vertical is at most
+    ``max_tilt_deg`` (its covers upright) and its centre is within ``max_gap_m`` plus half
+    its thickness of the wall's face, inside the wall's width."""
+
+    max_tilt_deg: float = 35.0
+    max_gap_m: float = 0.03
+
+    def validate(self, where: str = "reward.stand") -> "StandThresholds":
+        if not 0.0 < self.max_tilt_deg < 90.0:
+            raise ValueError(f"{where}.max_tilt_deg = {self.max_tilt_deg!r}: not in (0, 90)")
+        if not 0.0 <= self.max_gap_m <= 0.2:
+            raise ValueError(f"{where}.max_gap_m = {self.max_gap_m!r}: not in [0, 0.2] m")
+        return self
+
+
+def in_bin_reward(log: HapticLog, views: Mapping[str, list], bin_: FurnitureSpec,
+                  th: PlacedThresholds) -> Reward:
+    """Success when the wrist is empty and the camera sees the object (``views["object"]``)
+    inside the bin's inner footprint below its rim (:func:`placed_reward` with the fixed bin
+    as the container and the object as the item)."""
+    if "object" not in views:
+        raise ValueError(f"camera views lack 'object' (have {sorted(views)})")
+    container = {"object": [bin_.x, bin_.y, bin_.z, math.radians(bin_.yaw_deg)],
+                 "object_size": list(bin_.size), "object_up": 1.0, "item": views["object"]}
+    return placed_reward(log, container, th)
+
+
+def stands_at_wall_reward(log: HapticLog, views: Mapping[str, list], wall: FurnitureSpec,
+                          th: PlacedThresholds, stand: StandThresholds) -> Reward:
+    """Success when the wrist is empty and the cameras see the object upright (its covers
+    within ``max_tilt_deg`` of vertical: ``|object_up|`` = sin(tilt) small) at the wall."""
+    for key in ("object", "object_size", "object_up"):
+        if key not in views:
+            raise ValueError(f"camera views lack '{key}' (have {sorted(views)})")
+    d = _arm_log(log, th.arm)
+    t, F = np.asarray(d["t"]), np.asarray(d["F"])
+    if len(t) < 2:
+        return Reward(False, "empty haptic log", {"median_force_N": 0.0})
+    med = float(np.median(np.linalg.norm(F[t >= t[-1] - th.hold_seconds], axis=1)))
+    x, y = (float(v) for v in views["object"][:2])
+    thickness = float(views["object_size"][2])
+    tilt = math.degrees(math.asin(min(1.0, abs(float(views["object_up"])))))
+    gap = wall.x - x - thickness / 2
+    details = {"median_force_N": med, "tilt_deg": tilt, "gap_m": gap}
+    if med >= th.max_force_N:
+        return Reward(False, f"the wrist still reads {med:.2f} N: not let go", details)
+    if tilt > stand.max_tilt_deg:
+        return Reward(False, f"tilted {tilt:.0f} deg from vertical: it fell", details)
+    if not (-0.01 <= gap <= stand.max_gap_m) or abs(y - wall.y) > wall.size[1] / 2:
+        return Reward(False, f"standing {gap:+.3f} m from the wall: not at it", details)
+    return Reward(True, "standing at the wall", details)

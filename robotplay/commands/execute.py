@@ -104,6 +104,12 @@ def run(args) -> int:
     if args.record and robot == "sim":
         Path(args.record).parent.mkdir(parents=True, exist_ok=True)
     factory = make_factory(robot, task)
+    if task.requires_grasp:  # a placement: its learned grasps run as its preparatory skills
+        from learning.hierarchy import HierarchyFactory
+        from robotplay.hierarchy import goal_factory, load_subskills
+
+        subs = load_subskills(task, Path(args.model).resolve().parent)
+        factory = HierarchyFactory(goal_factory(robot, task, subs), subs)
     if args.repeat != 1:
         if not 1 <= args.repeat <= 10000:
             raise UserError(f"--repeat {args.repeat} not in [1, 10000]")

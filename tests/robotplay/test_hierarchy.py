@@ -1,0 +1,132 @@
+"""Skill hierarchies on the fake robot: sub-skills first, one store per task, the learned
+grasps joining each placement's ECM behind the weigh gate, resume and reuse, execution."""
+
+import json
+
+import numpy as np
+import pytest
+
+from robotplay.cli import main
+from robotplay.store import ExperimentStore
+
+ARGS = ["--robot", "fake", "--samples-per-state", "5", "--rollouts", "60", "--seed", "2",
+        "--quiet", "--no-record"]
+
+
+def hierarchy(out, *extra) -> int:
+    return main(["hierarchy", "--goal", "lean_against_wall", "--goal", "drop_into_box",
+                 *ARGS, *extra, "--out", str(out)])
+
+
+@pytest.fixture(scope="module")
+def tree(tmp_path_factory):
+    out = tmp_path_factory.mktemp("hierarchy")
+    assert hierarchy(out) == 0
+    return out
+
+
+def test_grasps_are_learned_first_and_join_the_placements(tree):
+    doc = json.loads((tree / "hierarchy.json").read_text())
+    assert list(doc["tasks"]) == ["book_grasp", "handover_grasp", "lean_against_wall",
+                                  "drop_into_box"]
+    assert (tree / "hierarchy.png").is_file()
+    for name in doc["tasks"]:
+        assert (tree / name / "experiment.sqlite").is_file()
+    assert doc["tasks"]["book_grasp"]["learned"] and doc["tasks"]["handover_grasp"]["learned"]
+    lean = doc["tasks"]["lean_against_wall"]
+    # only the tabletop grasp holds the book by its binding: lean learns it in every state
+    assert set(lean["learned_mapping"].values()) == {"book_grasp"}
+    for probs in lean["probabilities"].values():
+        assert set(probs) == {"book_grasp", "handover_grasp"}  # the gate: grasps only
+        assert probs["book_grasp"] > probs["handover_grasp"]
+    drop = doc["tasks"]["drop_into_box"]
+    assert drop["success_last_20"] >= 0.8  # either grasp serves
+
+
+def test_a_placement_rollout_weighs_then_runs_a_learned_grasp_pathway(tree):
+    with ExperimentStore.open(tree / "lean_against_wall") as store:
+        assert store.get_meta("joined") == ["book_grasp", "handover_grasp"]
+        rec = store.rollout(10, with_logs=False)
+    assert rec.holding is False and rec.preparatory in ("book_grasp", "handover_grasp")
+    names = [s["skill"] for s in rec.steps]
+    assert names[0] == "weigh" and names[-1] == "lean_against_wall"
+    sub = next(s for s in rec.steps if s["skill"] == rec.preparatory)
+    parts = [p["skill"] for p in sub["parts"]]  # its own sensing, preparation and grasp
+    assert parts[0] in ("slide", "poke", "press") and parts[-1] == rec.preparatory
+    assert set(sub["choices"]) >= {"sensing", "predicted_state", "preparatory", "grasped"}
+
+
+def test_running_again_reuses_finished_tasks(tree):
+    before = {n: ExperimentStore.open(tree / n).n_rollouts() for n in
+              ("book_grasp", "lean_against_wall")}
+    doc0 = json.loads((tree / "hierarchy.json").read_text())
+    assert hierarchy(tree) == 0
+    assert json.loads((tree / "hierarchy.json").read_text()) == doc0
+    for n, k in before.items():
+        assert ExperimentStore.open(tree / n).n_rollouts() == k
+
+
+def test_execute_a_placement_runs_its_learned_grasp(tree, capsys):
+    assert main(["execute", "--model", str(tree / "lean_against_wall"), "--state", "open",
+                 "--seed", "3", "--greedy", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["preparatory"] == "book_grasp" and doc["success"]
+    assert doc["true_state_after_prep"] == "binding"  # the grasp's own preparation
+
+
+def test_a_goal_without_a_learned_grasp_is_skipped(tmp_path):
+    out = tmp_path / "short"
+    assert main(["hierarchy", "--goal", "drop_into_box", "--robot", "fake",
+                 "--samples-per-state", "3", "--rollouts", "5", "--seed", "1", "--quiet",
+                 "--no-record", "--out", str(out)]) == 0
+    doc = json.loads((out / "hierarchy.json").read_text())
+    assert "skipped" in doc["tasks"]["drop_into_box"]  # 5 roll-outs: no grasp reached 0.9
+    assert not (out / "drop_into_box").exists()
+
+
+def test_goal_must_require_a_grasp(tmp_path, capsys):
+    assert main(["hierarchy", "--goal", "book_grasp", *ARGS, "--out", str(tmp_path)]) != 0
+    assert "requires no grasp" in capsys.readouterr().err
+
+
+def test_the_gate_runs_the_placement_directly_when_the_book_is_held():
+    from learning.config import PlayConfig
+    from learning.ecm import ECM
+    from learning.fake_robot import FakeRobotFactory
+    from learning.hierarchy import HierarchyFactory
+    from learning.rollout import rollout
+    from tasks import load_task
+
+    goal, grasp = load_task("drop_into_box"), load_task("book_grasp")
+
+    class HeldFactory(FakeRobotFactory):  # the supervisor hands the book over
+        def __call__(self, seed, record=False):
+            robot = super().__call__(seed, record)
+            place = robot.place
+
+            def place_held(state, rng):
+                place(state, rng)
+                robot.held = "spine"
+            robot.place = place_held
+            return robot
+
+    ecm = ECM("drop_into_box", requires_grasp=True, seed=0)
+    ecm.add_sensing_action("slide", goal.state_names, 10.0)
+    grasp_ecm = ECM("book_grasp", grasps=True, window=1, threshold=0.5)
+    grasp_ecm.history = [True]
+    ecm.add_complex_skill(grasp_ecm)
+    trained = {"slide": _ConstantClassifier("binding")}
+    factory = HierarchyFactory(HeldFactory(goal, subtasks=(grasp,)), {})
+    rec = rollout(0, ecm, trained, factory, goal, PlayConfig.for_task(goal))
+    assert rec.holding is True and rec.preparatory is None
+    assert [s["skill"] for s in rec.steps] == ["weigh", "slide", "drop_into_box"]
+    assert rec.success
+
+
+class _ConstantClassifier:
+    def __init__(self, label):
+        self.label = label
+
+    def predict_log(self, log):
+        assert np.asarray(log["right"]["F"]).ndim == 2
+        return self.label
