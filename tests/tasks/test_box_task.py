@@ -60,3 +60,21 @@ def test_a_book_has_no_lid_and_cannot_be_placed_in_a_box():
 def test_unknown_box_state_names_the_known_ones():
     with pytest.raises(TaskError, match="unknown state 'ajar'.*open, closed"):
         BOX.state("ajar")
+
+
+def test_hierarchy_tasks_name_their_grasps():
+    lean = load_task("lean_against_wall")
+    assert lean.requires_grasp and lean.grasps == ["book_grasp", "handover_grasp"]
+    assert lean.preparatory == [] and "(learned)" in lean.summary_line()
+    doc = lean.to_dict()
+    doc["grasps"] = []
+    with pytest.raises(TaskError, match="names the grasp tasks"):
+        task_from_dict(doc)
+    doc = load_task("book_grasp").to_dict()
+    doc["grasps"] = ["handover_grasp"]
+    with pytest.raises(TaskError, match="only a task that requires a grasp"):
+        task_from_dict(doc)
+    doc = load_task("book_grasp").to_dict()
+    doc["fake"]["grips"] = {"sideways": "spine"}
+    with pytest.raises(TaskError, match=r"fake\.grips"):
+        task_from_dict(doc)

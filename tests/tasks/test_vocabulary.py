@@ -7,11 +7,15 @@ import numpy as np
 import pytest
 
 from tasks.vocabulary import (
+    FurnitureSpec,
     PlacedThresholds,
     RewardThresholds,
+    StandThresholds,
     held_reward,
+    in_bin_reward,
     is_holding,
     placed_reward,
+    stands_at_wall_reward,
     state_of_yaw,
     wrap_deg,
 )
@@ -159,3 +163,32 @@ def test_placed_reward_needs_the_camera_views():
     with pytest.raises(ValueError, match="item"):
         placed_reward(_placed_log(0.0), {"object": [0, 0, 0, 0], "object_size": [1, 1, 1],
                                          "object_up": 1.0}, PlacedThresholds())
+
+
+# ---- placements at fixed furniture ----------------------------------------------------------
+BIN = FurnitureSpec(x=0.5, y=-0.45, z=0.755, size=[0.34, 0.30, 0.15])
+WALL = FurnitureSpec(x=0.95, y=0.0, z=0.75, size=[0.0, 0.6, 0.3])
+
+
+def test_in_bin_reward_scripted():
+    th = PlacedThresholds(max_force_N=0.5, inset_m=0.0, below_rim_m=0.0)
+    inside = {"object": [0.55, -0.40, 0.80, 0.3]}
+    assert in_bin_reward(_placed_log(0.1), inside, BIN, th).success
+    beside = in_bin_reward(_placed_log(0.1), {"object": [0.55, -0.05, 0.76, 0.0]}, BIN, th)
+    assert not beside.success and "outside" in beside.reason
+    still = in_bin_reward(_placed_log(4.0), inside, BIN, th)
+    assert not still.success and "not let go" in still.reason
+
+
+def test_stands_at_wall_reward_scripted():
+    th, stand = PlacedThresholds(max_force_N=0.5), StandThresholds()
+    size = [0.17, 0.24, 0.03]
+    upright = {"object": [0.92, 0.05, 0.83, 0.0], "object_size": size, "object_up": 0.1}
+    ok = stands_at_wall_reward(_placed_log(0.1), upright, WALL, th, stand)
+    assert ok.success and ok.details["tilt_deg"] == pytest.approx(5.74, abs=0.01)
+    fell = dict(upright, object_up=0.95)
+    bad = stands_at_wall_reward(_placed_log(0.1), fell, WALL, th, stand)
+    assert not bad.success and "fell" in bad.reason
+    away = dict(upright, object=[0.70, 0.05, 0.83, 0.0])
+    bad = stands_at_wall_reward(_placed_log(0.1), away, WALL, th, stand)
+    assert not bad.success and "from the wall" in bad.reason
