@@ -151,10 +151,10 @@ def test_missing_skills_give_clear_errors(tmp_path):
     # without rotate_90 the robot cannot prepare the database states itself...
     no_rot = dc.replace(TASK, robot_preparation="", preparatory=["rotate_180", "nothing"],
                         fake=dc.replace(TASK.fake, transitions={}))
-    with pytest.raises(PlayError, match="cannot prepare its states.*supervisor"):
-        run_play(tmp_path, "b", task=no_rot)
-    # ...but a supervisor can
-    _, store, out = run_play(tmp_path, "c", task=no_rot, db_mode="supervisor", rollouts=3)
+    with pytest.raises(PlayError, match="no robot_preparation.*supervisor"):
+        run_play(tmp_path, "b", task=no_rot, db_mode="robot")
+    # ...but a supervisor can (the default for such a task)
+    _, store, out = run_play(tmp_path, "c", task=no_rot, rollouts=3)
     assert out.ecm.preparatory_skills == ("rotate_180", "nothing")
     assert {x.prepared_by for x in store.samples()} == {"supervisor"}
     with pytest.raises(PlayError, match="unknown field"):
