@@ -126,15 +126,7 @@ class BookRanges:
     mu_spine: tuple[float, float] = (0.35, 0.6)
 
     def __post_init__(self):
-        for f in dc.fields(self):
-            value = getattr(self, f.name)
-            try:
-                lo, hi = (float(v) for v in value)
-            except (TypeError, ValueError):
-                _fail(f.name, value, "must be a (lo, hi) pair of numbers", kind="BookRanges")
-            if not (_finite(lo) and _finite(hi) and lo <= hi):
-                _fail(f.name, value, "needs finite lo <= hi", kind="BookRanges")
-            setattr(self, f.name, (lo, hi))
+        check_range_pairs(self)
 
 
 def sample_book_params(
@@ -288,6 +280,21 @@ def _finite(x) -> bool:
         return math.isfinite(float(x))
     except (TypeError, ValueError):
         return False
+
+
+def check_range_pairs(ranges) -> None:
+    """Every field of a ranges dataclass a finite (lo, hi) pair with lo <= hi (stored as
+    floats); errors name the class and the field."""
+    kind = type(ranges).__name__
+    for f in dc.fields(ranges):
+        value = getattr(ranges, f.name)
+        try:
+            lo, hi = (float(v) for v in value)
+        except (TypeError, ValueError):
+            _fail(f.name, value, "must be a (lo, hi) pair of numbers", kind=kind)
+        if not (_finite(lo) and _finite(hi) and lo <= hi):
+            _fail(f.name, value, "needs finite lo <= hi", kind=kind)
+        setattr(ranges, f.name, (lo, hi))
 
 
 def _fail(field, value, why, kind="BookParams"):

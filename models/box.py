@@ -29,7 +29,7 @@ import dataclasses as dc
 
 import numpy as np
 
-from models.book import _f, _fail, _finite
+from models.book import _f, _fail, _finite, check_range_pairs
 
 BODY_RGBA = "0.72 0.55 0.35 1"  # cardboard
 LID_RGBA = "0.45 0.52 0.60 1"  # blue-grey
@@ -140,15 +140,7 @@ class BoxRanges:
     mu_item: tuple[float, float] = (0.6, 0.9)
 
     def __post_init__(self):
-        for f in dc.fields(self):
-            value = getattr(self, f.name)
-            try:
-                lo, hi = (float(v) for v in value)
-            except (TypeError, ValueError):
-                _fail(f.name, value, "must be a (lo, hi) pair of numbers", kind="BoxRanges")
-            if not (_finite(lo) and _finite(hi) and lo <= hi):
-                _fail(f.name, value, "needs finite lo <= hi", kind="BoxRanges")
-            setattr(self, f.name, (lo, hi))
+        check_range_pairs(self)
 
 
 def sample_box_params(rng: np.random.Generator, ranges: BoxRanges | None = None) -> BoxParams:
