@@ -29,7 +29,7 @@ lint: $(STAMP)
 	$(VENV)/bin/ruff check .
 
 recordings: $(STAMP)
-	$(PY) tools/record_skills.py --task book_grasp --task box_place --out $(OUT)/recordings --workers 2
+	$(PY) tools/record_skills.py --task book_grasp --task box_place:1 --out $(OUT)/recordings --workers 2
 
 bench: $(STAMP)
 	for b in benchmarks/*.py; do $(PY) $$b || exit 1; done

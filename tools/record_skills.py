@@ -1,7 +1,9 @@
 """Record every skill of a task to standalone MeshCat HTML, with an index page per task.
 
-    .venv/bin/python tools/record_skills.py [--task book_grasp --task box_place]
+    .venv/bin/python tools/record_skills.py [--task book_grasp --task box_place:1]
         [--out out/recordings] [--seed 0] [--workers 2]
+
+``--task NAME:SEED`` gives that task its own object seed (default ``--seed``).
 
 Each of the task's skills runs on the same seeded random object in the task's first state
 (the book: binding towards the robot; the box: open); the task's first sensing action and
@@ -67,21 +69,24 @@ def main(argv=None) -> int:
     from robotplay.parallel import run_tasks
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--task", action="append", help="task (repeatable; default book_grasp)")
+    ap.add_argument("--task", action="append", metavar="NAME[:SEED]",
+                    help="task (repeatable; default book_grasp), optionally its own seed")
     ap.add_argument("--out", default="out/recordings")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--workers", type=int, default=1)
     a = ap.parse_args(argv)
     from tasks import load_task
 
-    for name in a.task or ["book_grasp"]:
+    for spec in a.task or ["book_grasp"]:
+        name, _, seed_text = spec.partition(":")
+        seed = int(seed_text) if seed_text else a.seed
         task = load_task(name)
         out = Path(a.out) / task.name
         out.mkdir(parents=True, exist_ok=True)
-        results = run_tasks(_record, [(n, task, s, a.seed, str(out)) for n, s in runs(task)],
+        results = run_tasks(_record, [(n, task, s, seed, str(out)) for n, s in runs(task)],
                             a.workers, f"{task.name} recordings")
         (out / "runs.json").write_text(json.dumps(results, indent=1))
-        print(f"wrote {len(results)} recordings; open {write_index(out, results, a.seed)}")
+        print(f"wrote {len(results)} recordings; open {write_index(out, results, seed)}")
     return 0
 
 
