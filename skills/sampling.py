@@ -38,8 +38,16 @@ def nominal_draw(task) -> ObjectDraw:
 
 def placed_scenario(scenario, task, draw: ObjectDraw, state: str):
     """``scenario`` with the object at the task's placement plus ``draw``'s offsets, in
-    ``state`` (its yaw plus the draw's yaw offset), and the item at the task's spot."""
+    ``state`` (its yaw plus the draw's yaw offset), the item at the task's spot, and the
+    task's scene if it names one."""
     p, item = task.world.placement, task.world.item
+    if task.world.scene:  # the task's own scene (e.g. with its furniture)
+        from pydrake.multibody.parsing import LoadModelDirectives
+
+        import models
+
+        path = models.scene_path(task.world.scene)
+        scenario = dc.replace(scenario, directives=LoadModelDirectives(str(path)).directives)
     return dc.replace(
         scenario,
         object_placement=dc.replace(scenario.object_placement, x=p.x + draw.dx,

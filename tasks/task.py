@@ -60,10 +60,13 @@ class WorldSpec:
     """The object on the table: its model (``object``), its randomisation ranges (field
     of the object's parameter ranges -> [lo, hi], e.g. ``models.book.BookRanges``; the
     fields not given keep their defaults) and its placement. ``item``: where the supervisor
-    puts the object's item (the box task's cube: its centre's world x, y); ``aside``: where
-    a removed lid is put (world x, y)."""
+    puts the object's item (the box task's bar: its centre's world x, y); ``aside``: where
+    a removed lid is put (world x, y); ``scene``: the station's scene
+    (``models/scenes/<scene>.dmd.yaml``, e.g. with a wall and a bin; empty: the shipped
+    bimanual table)."""
 
     object: str = "book"
+    scene: str = ""
     ranges: dict[str, list[float]] = dc.field(default_factory=dict)
     placement: Placement = dc.field(default_factory=Placement)
     item: list[float] = dc.field(default_factory=lambda: [0.45, -0.32])
@@ -256,6 +259,13 @@ def validate_task(t: Task, where: str = "task") -> Task:
         bad("world.placement.position_noise_m", p.position_noise_m, "not in [0, 0.05] m")
     if not 0.0 <= p.yaw_noise_deg <= 40.0:
         bad("world.placement.yaw_noise_deg", p.yaw_noise_deg, "not in [0, 40] deg")
+    if w.scene:
+        from models import scene_path
+
+        try:
+            scene_path(w.scene)
+        except FileNotFoundError as e:
+            bad("world.scene", w.scene, str(e))
     for field in ("item", "aside"):
         xy = getattr(w, field)
         if len(xy) != 2 or not all(math.isfinite(v) for v in xy):

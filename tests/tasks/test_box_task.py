@@ -78,3 +78,10 @@ def test_hierarchy_tasks_name_their_grasps():
     doc["fake"]["grips"] = {"sideways": "spine"}
     with pytest.raises(TaskError, match=r"fake\.grips"):
         task_from_dict(doc)
+
+
+def test_an_unknown_scene_names_the_known_ones():
+    doc = load_task("drop_into_box").to_dict()
+    doc["world"]["scene"] = "kitchen"
+    with pytest.raises(TaskError, match=r"world\.scene.*kitchen.*bimanual_table"):
+        task_from_dict(doc)
