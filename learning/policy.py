@@ -24,13 +24,14 @@ def not_holding(ecm: ECM) -> bool | None:
 
 def learned_mapping(ecm: ECM, sensing: str | None = None) -> dict[str, str | None]:
     """Each state of ``sensing`` (default: the dominant one) -> most probable preparation
-    (None while all its preparations are equally likely: a state not learned yet)."""
+    (None while all its preparations are equally likely: a state not learned yet; a single
+    eligible preparation is the mapping)."""
     sensing = sensing or dominant_sensing(ecm)
     out: dict[str, str | None] = {}
     for s in ecm.states(sensing):
         p = ecm.probabilities(sensing, s, holding=not_holding(ecm))
         out[s] = ecm.best_preparatory(sensing, s, holding=not_holding(ecm)) \
-            if max(p.values()) > min(p.values()) \
+            if len(p) == 1 or max(p.values()) > min(p.values()) \
             else None
     return out
 

@@ -57,6 +57,14 @@ def goal_factory(kind: str, task, subskills: dict):
     return make_factory(kind, task)
 
 
+def _missing_skills(kind: str, task) -> list[str]:
+    from robotplay.session import make_factory
+
+    have = make_factory(kind, task).available_skills()
+    needed = [*task.skills(), *(["weigh"] if task.requires_grasp else [])]
+    return [s for s in needed if s not in have]
+
+
 def _session_args(args, task, d: Path) -> argparse.Namespace:
     from robotplay.store import FILENAME
 
@@ -82,6 +90,11 @@ def run_hierarchy(args) -> dict:
         if task.requires_grasp and not learned:
             doc["tasks"][task.name] = {"skipped": f"none of its grasps {task.grasps} has "
                                                   f"been learned"}
+            continue
+        missing = _missing_skills(args.robot, task)
+        if missing:  # e.g. a grasp whose skill is not built: the goals use the others
+            doc["tasks"][task.name] = {"skipped": f"skill(s) {missing} not in the skill "
+                                                  f"library"}
             continue
         ns = _session_args(args, task, d)
         task, cfg, factory, store = open_session(ns, d)

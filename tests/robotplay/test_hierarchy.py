@@ -130,3 +130,24 @@ class _ConstantClassifier:
     def predict_log(self, log):
         assert np.asarray(log["right"]["F"]).ndim == 2
         return self.label
+
+
+def test_a_grasp_whose_skill_is_missing_is_skipped_and_the_goal_uses_the_other(
+        tmp_path, monkeypatch):
+    """On the simulated robot the handover grasp's skill does not exist yet: the hierarchy
+    says so and goes on with the tabletop grasp (the fake robot stands in here, its library
+    check told that the handover skill is missing)."""
+    import robotplay.hierarchy as h
+
+    real = h._missing_skills
+
+    def missing(kind, task):
+        return ["handover_grasp"] if task.name == "handover_grasp" else real(kind, task)
+
+    monkeypatch.setattr(h, "_missing_skills", missing)
+    assert main(["hierarchy", "--goal", "drop_into_box", *ARGS, "--out", str(tmp_path)]) == 0
+    doc = json.loads((tmp_path / "hierarchy.json").read_text())
+    assert "not in the skill library" in doc["tasks"]["handover_grasp"]["skipped"]
+    with ExperimentStore.open(tmp_path / "drop_into_box") as store:
+        assert store.get_meta("joined") == ["book_grasp"]
+    assert set(doc["tasks"]["drop_into_box"]["learned_mapping"].values()) == {"book_grasp"}
