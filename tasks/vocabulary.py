@@ -272,8 +272,9 @@ class FurnitureSpec:
 class StandThresholds:
     """When a released object stands at a wall: the wrist is empty (``placed.max_force_N``
     over ``placed.hold_seconds``), the object's tilt from vertical is at most
-    ``max_tilt_deg`` (its covers upright) and its centre is within ``max_gap_m`` plus half
-    its thickness of the wall's face, inside the wall's width."""
+    ``max_tilt_deg`` (its covers upright) and the camera's frame of it (on one of its
+    covers) is within its thickness plus ``max_gap_m`` of the wall's face, inside the
+    wall's width."""
 
     max_tilt_deg: float = 35.0
     max_gap_m: float = 0.03
@@ -313,12 +314,12 @@ def stands_at_wall_reward(log: HapticLog, views: Mapping[str, list], wall: Furni
     x, y = (float(v) for v in views["object"][:2])
     thickness = float(views["object_size"][2])
     tilt = math.degrees(math.asin(min(1.0, abs(float(views["object_up"])))))
-    gap = wall.x - x - thickness / 2
+    gap = wall.x - x - thickness  # the frame is on one cover: 0 .. thickness at the wall
     details = {"median_force_N": med, "tilt_deg": tilt, "gap_m": gap}
     if med >= th.max_force_N:
         return Reward(False, f"the wrist still reads {med:.2f} N: not let go", details)
     if tilt > stand.max_tilt_deg:
         return Reward(False, f"tilted {tilt:.0f} deg from vertical: it fell", details)
-    if not (-0.01 <= gap <= stand.max_gap_m) or abs(y - wall.y) > wall.size[1] / 2:
+    if not (-0.01 - thickness <= gap <= stand.max_gap_m) or abs(y - wall.y) > wall.size[1] / 2:
         return Reward(False, f"standing {gap:+.3f} m from the wall: not at it", details)
     return Reward(True, "standing at the wall", details)
