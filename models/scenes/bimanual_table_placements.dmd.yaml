@@ -60,8 +60,8 @@ directives:
     child: right_hand::sdh_mount
 
 # ---- placement furniture (right arm's side) ----------------------------------------------------
-# Wall: front face at world x = 0.82 facing the robot (-x; the wall frame's +x turned by yaw
-# 180 deg), spanning y -0.62..-0.22, 0.30 m high, standing on the table top.
+# Wall: front face at world x = 0.86 facing the robot (-x; the wall frame's +x turned by yaw
+# 180 deg), spanning y -0.62..-0.22, 0.08 m high (top z = 0.83), standing on the table top.
 - add_model:
     name: wall
     file: package://robotplay_models/objects/wall.sdf
@@ -69,7 +69,7 @@ directives:
     parent: world
     child: wall::wall_board
     X_PC:
-      translation: [0.82, -0.42, 0.75]
+      translation: [0.86, -0.42, 0.75]
       rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
 # Bin: centre of its floor's underside at (0.50, -0.47) on the table top; spans x 0.35..0.65,
 # y -0.66..-0.28, rim at z = 0.89.
