@@ -11,12 +11,14 @@ Success is the experimenter's ground truth for now (the camera would see the sam
 - ``drop_into_box``: one second after the hand opens and at the skill's end, the book's centre
   of mass is inside the bin's inner footprint and below its rim, and the book is at rest.
 - ``lean_against_wall``: one second after the hand lets go (end of ``release_fingers``) the
-  book stands on its fore-edge (binding up) tilted <= 35 deg from vertical, its wall-side face
-  within 2.5 cm of the wall's front face and its centre within the wall's length, and at rest.
+  book stands on its fore-edge (binding up) tilted <= 35 deg from vertical, its point nearest
+  the wall within 2.5 cm of the wall's front face, its centre within the wall's length, and at
+  rest.
 
-"At rest": at that moment the book's centre moves < 2 cm/s and turns < 0.3 rad/s, and until
-the skill's end (>= 0.8 s later) it moves < 5 mm and turns < 3 deg (the lagged solver leaves
-a book standing on its fore-edge rocking in a tiny limit cycle, ~0.02-0.15 rad/s).
+"At rest" (what a camera sees): from that moment to the skill's end (>= 0.8 s later) the book
+moves < 5 mm and turns < 3 deg. The instantaneous speeds are reported, not judged: the lagged
+solver leaves a book standing on its fore-edge rocking in a tiny limit cycle (0.02-0.15 rad/s,
+sub-millimetre), and a book that just settled can read ~1 rad/s at an instant.
 The skill is run one phase at a time so that the book can be looked at between phases; for
 skills whose frames are only world and start (checked) this is the same motion as one
 program.
@@ -85,7 +87,7 @@ def at_rest(a: dict, b: dict) -> tuple[bool, dict]:
     d = {"speed_mps": round(a["speed"], 4), "spin_radps": round(a["spin"], 3),
          "moved_after_m": round(moved, 4), "turned_after_deg": round(turn, 2),
          "rest_window_s": round(b["t"] - a["t"], 2)}
-    ok = a["speed"] < 0.02 and a["spin"] < 0.3 and moved < 0.005 and turn < 3.0
+    ok = moved < 0.005 and turn < 3.0
     return ok, d
 
 
@@ -131,7 +133,7 @@ def run_placement(world, name: str) -> dict:
     from skills.phases import Program
 
     skill = get_skill(name)
-    frames = {t.frame for ph in skill.phases for t in ph.arms.values()}
+    frames = {t.frame for ph in skill.phases for t in ph.arms.values() if not t.hold}
     if not frames <= {"world", "start"} or any(ph.reobserve for ph in skill.phases):
         raise SystemExit(f"{name}: phase-by-phase running needs world/start frames only")
     wall0, t0 = time.perf_counter(), world.context.get_time()

@@ -61,7 +61,7 @@ directives:
 
 # ---- placement furniture (right arm's side) ----------------------------------------------------
 # Wall: front face at world x = 0.86 facing the robot (-x; the wall frame's +x turned by yaw
-# 180 deg), spanning y -0.62..-0.22, 0.08 m high (top z = 0.83), standing on the table top.
+# 180 deg), spanning y -0.62..-0.22 (a 6 cm slot at y -0.45..-0.39), 0.25 m high, on the table top.
 - add_model:
     name: wall
     file: package://robotplay_models/objects/wall.sdf

@@ -1,37 +1,34 @@
-# lean_against_wall: stand the book that book_grasp holds on its fore-edge with a cover against
-# the wall board (scene bimanual_table_placements: front face at world x = 0.86, facing the
-# robot, y -0.62..-0.22, 8 cm high), let go and withdraw. The skill hierarchy of the paper
-# (Hangl et al. 2016, Fig. 6): a complex skill that needs the grasp of book_grasp.
+# lean_against_wall: stand the book that book_grasp holds on its fore-edge with a cover flat
+# against the wall (scene bimanual_table_placements: front face at world x = 0.86, facing the
+# robot, y -0.62..-0.22, 0.25 m high, with a 6 cm slot at y -0.45..-0.39), let go, withdraw.
+# The skill hierarchy of the paper (Hangl et al. 2016, Fig. 6): a complex skill that needs the
+# grasp of book_grasp.
 #
 # Mechanism. After book_grasp the right hand points down and pinches the standing book 1-4 cm
 # below its binding, fingers 1 and 3 on the robot-side cover, the thumb on the far one; the
 # fore-edge hangs 11-15 cm below the fingertips, so it lands flat when the book is set down.
-# The pinch is a hinge: three contacts on one line along the book's length, so the book swings
-# about it, held only by friction, and hangs anywhere from 10 deg towards the robot to 13 deg
-# away from it (the grasp leaves it so; thick heavy books lean away).
-#  1. carry: lift, move (world-fixed target: the wall is fixed furniture) to 0.12-0.15 m in
-#     front of the wall, the hand pitched 15 deg so the book's top leans towards the robot
-#     (the hinge's friction mostly follows), and lower it (compliant in z) until the
-#     fore-edge touches the table (guard: the wrist stops carrying the weight, Fz > 1 N); then
-#     5 mm up.
-#  2. square: move towards the wall, compliant in x. The fore-edge, leading because of the
-#     pitch, meets the foot of the wall first; pushing on, the hinge turns the book until its
-#     cover lies flat on the wall's face (vertical, the fore-edge flat) and the push is resisted
-#     (guard: Fx < -6 N, more than the hinge's friction). A book whose top led would meet the
-#     wall's top edge first and be pushed over it: the pitch makes the fore-edge lead for every
-#     in-hand angle of the task's books.
-#  3. set down (guard on the table) and let go thumb first: the thumb, on the wall side but above
-#     the low wall, opens out over it while fingers 1 and 3 still press the book onto the wall;
-#     then they open. Releasing the robot-side fingers first instead lets the thumb's
-#     saturated push (its +30 deg command is ~74 deg from where the book holds it) shove the
-#     book towards the robot, and it falls flat.
-#  4. withdraw straight up and back. The book stands on its fore-edge at the wall, vertical or
-#     resting on the wall's top edge, 0-1.5 cm in front of its face.
-# Why the wall is low (8 cm): the finger on the wall-side cover (the thumb) sits 1-4 cm below the
-# top edge and stands out 2 cm from the cover; a wall taller than the pinch meets the thumb
-# first and keeps the book off it, and the thumb then cannot open. Pushing the top of a
-# book that stands at the low wall tips it over the wall's edge (tried: a nudge after the
-# release put thin and wide books at 50-60 deg), so the skill leaves it standing.
+# The pinch is a hinge (its contacts lie on one line along the book's length): the book swings
+# about it, held only by friction, and hangs 10 deg towards to 20 deg away from the robot.
+#  1. carry (world-fixed target: the wall is fixed furniture; the thumb, at the hand's y, in
+#     front of the wall's slot) to 0.12-0.15 m in front of the wall; lower it, compliant in z,
+#     until the fore-edge touches the table (guard: the wrist stops carrying the weight,
+#     Fz > 1 N); 5 mm back up.
+#  2. square: move towards the wall, compliant in x, until the push is resisted (guard
+#     Fx < -6 N, above the hinge's friction). The thumb goes into the slot; the cover meets the
+#     boards with its bottom (book leaning towards the robot) or its top (leaning away). Bottom
+#     first: pushing on turns the book in the hinge until the cover lies flat on the wall
+#     (vertical). Top first: the book stays leaning on the wall at its in-hand angle.
+#  3. set down (guard on the table) and let go thumb first: the thumb opens out in the slot while
+#     fingers 1 and 3 still press the book onto the wall; then they open. Releasing the
+#     robot-side fingers first instead lets the thumb's saturated push (its +30 deg command is
+#     ~74 deg from where the book holds it) shove the book towards the robot; it falls flat.
+#  4. withdraw straight up and back. The book stands on its fore-edge against the wall, vertical
+#     or leaning on it by up to its in-hand angle.
+# Why the slot: the thumb on the wall-side cover stands out 2 cm from it; a plain wall meets the
+# thumb first, keeps the book 2-3 cm off and stops the thumb from opening. Tried before: a wall
+# lower than the pinch (8 cm; the hand passes over it): a book whose top leads is pushed over its
+# edge, and a book leaning on a low edge slides out beyond ~18 deg (the contact is level with its
+# centre of mass).
 # Only world-fixed targets, relative moves and measured forces are used (no camera frame: the
 # standing book's camera yaw, the heading of its binding-to-fore-edge axis projected on the
 # table, is meaningless while that axis points down). Never the book's true pose.
@@ -50,7 +47,7 @@ phases:
 - name: carry
   duration: 2.0
   arms:
-    right: {frame: world, xyz: [0.64, -0.42, 1.0], rpy: [0, 165, 0]}
+    right: {frame: world, xyz: [0.64, -0.42, 1.0]}
 - name: lower
   duration: 1.5
   arms:
