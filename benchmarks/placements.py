@@ -213,6 +213,7 @@ def main(argv=None) -> dict:
     names = list(SKILLS) if a.skill == "both" else [a.skill]
     task = load_task("book_grasp")
     seeds = np.random.SeedSequence(a.seed).spawn(a.n)
+    commit = git_commit()  # of the code that runs (read before any later edit)
     t0 = time.perf_counter()
     trials = []
     for j, ss in enumerate(seeds):
@@ -238,7 +239,7 @@ def main(argv=None) -> dict:
         summary = {"books": a.n, "grasp_failures": a.n - len(grasped),
                    "placements": len(ok), "successes": int(sum(ok)),
                    "success_rate": round(float(np.mean(ok)), 3) if ok else None}
-        res = {"command": command, "commit": git_commit(), "skill": n, "scene": SCENE,
+        res = {"command": command, "commit": commit, "skill": n, "scene": SCENE,
                "seed": a.seed, "summary": summary,
                "wall_seconds": round(time.perf_counter() - t0, 1),
                "trials": [{"trial": t["trial"], "book": t["book"], "grasp": t["grasp"],

@@ -1,19 +1,19 @@
 # drop_into_box: put the book that book_grasp holds into the open bin (scene
-# bimanual_table_placements: bin centre at world (0.50, -0.47) on the table, floor top z = 0.76,
-# rim z = 0.89, inside 0.28 x 0.36 m). The skill hierarchy of the paper (Hangl et al. 2016,
-# Fig. 6): a complex skill that needs the grasp of book_grasp.
+# bimanual_table_placements: bin centre at world (0.50, -0.47) on the table, inside 0.28 x
+# 0.36 m, floor top z = 0.76, rim z = 0.89). The skill hierarchy of the paper (Hangl et al.
+# 2016, Fig. 6): a complex skill that needs the grasp of book_grasp.
 #
 # Mechanism: after book_grasp the right hand points down and pinches the standing book near its
-# binding (fingers 1 and 3 on the robot-side cover, the thumb on the far one), the book hanging
-# 11-15 cm below the fingertips with its faces across world x, its centre ~9 cm beyond the TCP
-# (+x). The hand lifts it clear of the bin's rim, carries it (world-fixed target: the bin is
-# fixed furniture; the world frame also turns the hand back to the nominal heading, undoing the
-# book's few degrees of yaw) so the book hangs over the bin's centre, and lowers it, compliant in
-# z, until the fore-edge meets the floor (guard: the wrist no longer carries the book's weight and
-# feels the floor push, world Fz > 1 N). It opens the hand wide and withdraws upwards. The book,
-# standing on its fore-edge on the floor, stays up or tips onto a wall of the bin: either way it
-# rests inside the bin, its centre well below the rim (the bin is 0.28 m across, so a 15-19 cm
-# wide book that tips lies against a wall at 30-60 degrees).
+# binding (fingers 1 and 3 on the robot-side cover, the thumb on the far one), the fore-edge
+# hanging 11-15 cm below the fingertips, the book's centre ~9 cm beyond the TCP (+x). The hand
+# lifts it clear of the rim and carries it (world-fixed target: the bin is fixed furniture; the
+# world frame also turns the hand back to the nominal heading) so the book hangs over the far
+# half of the bin, lowers it, compliant in z, until the fore-edge meets the floor (guard: the
+# wrist no longer carries the book's weight and feels the floor, world Fz > 1 N), drags the top
+# 5 cm towards the robot (the pinch acts as a hinge: the book tips about its fore-edge
+# towards the robot's side of the bin, where there is room for its width), opens wide and
+# withdraws upwards. The book falls flat onto the floor (or, if wider than the room, leans on
+# the near wall), its centre well below the rim.
 # The release must open wider than "open": in the pinch the thumb is held out at about -44 deg by
 # the book (its command of +30 deg saturates the finger's torque), fingers 1 and 3 at +25 deg; an
 # "open" command (-10 deg) would still squeeze the book.
