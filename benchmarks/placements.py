@@ -182,11 +182,20 @@ def trial(task, seed_seq, names) -> dict:
     if not out["grasp"]["success"]:
         return out
     saved = world.context.Clone()
-    for i, name in enumerate(names):
-        if i:
+    for name in names:
+        for measured in (False, True):
             world.context.SetTimeStateAndParametersFrom(saved)
             world.simulator.Initialize()
-        out[name] = run_placement(world, name)
+            if not measured:  # the experimenter's look 1 s after release
+                out[name] = run_placement(world, name)
+                continue
+            # the task's own reward: the camera's view at the skill's end, the empty wrist
+            from tasks import load_task
+            from tasks.vocabulary import measured_reward
+
+            rew = measured_reward(load_task(name), get_skill(name).run(world))
+            out[name]["measured"] = {"success": bool(rew.success), "reason": rew.reason,
+                                     **{k: round(float(v), 4) for k, v in rew.details.items()}}
     return out
 
 
@@ -228,17 +237,22 @@ def main(argv=None) -> dict:
             continue
         for n in names:
             x = r[n]
+            m = x.get("measured", {})
             print(f"{head} | {n}: {'OK  ' if x['success'] else 'fail'} {x['reason']}"
-                  f" (tilt {x.get('tilt_deg', float('nan')):.1f} deg)", flush=True)
+                  f" (tilt {x.get('tilt_deg', float('nan')):.1f} deg); measured reward: "
+                  f"{'OK' if m.get('success') else 'fail'} {m.get('reason', '')}", flush=True)
     grasped = [t for t in trials if t["grasp"]["success"]]
     command = "python benchmarks/placements.py " + " ".join(
         argv if argv is not None else sys.argv[1:])
     results = {}
     for n in names:
         ok = [t[n]["success"] for t in grasped]
+        measured = [t[n].get("measured", {}).get("success", False) for t in grasped]
         summary = {"books": a.n, "grasp_failures": a.n - len(grasped),
                    "placements": len(ok), "successes": int(sum(ok)),
-                   "success_rate": round(float(np.mean(ok)), 3) if ok else None}
+                   "success_rate": round(float(np.mean(ok)), 3) if ok else None,
+                   "measured_successes": int(sum(measured)),
+                   "agree": int(sum(a == b for a, b in zip(ok, measured, strict=True)))}
         res = {"command": command, "commit": commit, "skill": n, "scene": SCENE,
                "seed": a.seed, "summary": summary,
                "wall_seconds": round(time.perf_counter() - t0, 1),

@@ -1,11 +1,13 @@
 # Drop into a bin (paper Fig. 6): a placement that needs the book held; orientation does
-# not matter, so either learned grasp serves. Its skill (skills/library/drop_into_box.yaml)
-# and the bin are not built yet: --robot fake plays it.
+# not matter, so either learned grasp serves (skills/library/drop_into_box.yaml; the bin is
+# in the scene models/scenes/bimanual_table_placements.dmd.yaml). The handover grasp's
+# skill is not built yet: on the simulated robot the tabletop grasp alone prepares it.
 name: drop_into_box
 description: >-
   Carry the held book over the bin beside the table and let it fall in.
 world:
   object: book
+  scene: bimanual_table_placements  # the wall and the bin
   # models.book.BookRanges fields: (lo, hi), uniform; small paperbacks to hardcovers
   ranges:
     width: [0.15, 0.19]
@@ -36,8 +38,8 @@ reward:
   held: {arm: right, min_force_N: 1.5, max_force_N: 25.0, min_lift_m: 0.03,
          hold_seconds: 1.0, min_fraction: 0.9}
   placed: {arm: right, max_force_N: 0.5, hold_seconds: 0.5, inset_m: 0.0, below_rim_m: 0.0}
-  # the bin's floor centre, yaw and inner size (m), world frame
-  furniture: {x: 0.50, y: -0.45, z: 0.755, yaw_deg: 0.0, size: [0.34, 0.30, 0.15]}
+  # the bin's floor (top of its bottom board) centre, yaw and inner size (m), world frame
+  furniture: {x: 0.50, y: -0.47, z: 0.76, yaw_deg: 0.0, size: [0.28, 0.36, 0.13]}
 learning: {alpha: 15.0, cv_folds: 5, h_init: 200.0, gamma: 0.0, reward_success: 1000.0,
            reward_failure: -30.0, threshold: 0.9, window: 20}
 # The physics-free stand-in: any grip drops into the bin.

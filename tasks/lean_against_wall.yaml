@@ -1,13 +1,15 @@
 # Lean against a wall (paper Fig. 6): a placement that needs the book held by its binding
 # (the tabletop grasp's grip), so that the taught motion stands it on its fore-edge; held
-# another way (the handover grasp) it lands on the wrong edge and falls. Its skill
-# (skills/library/lean_against_wall.yaml) and the wall are not built yet: --robot fake
-# plays it.
+# another way (the handover grasp) it lands on the wrong edge and falls
+# (skills/library/lean_against_wall.yaml; the wall is in the scene
+# models/scenes/bimanual_table_placements.dmd.yaml). The handover grasp's skill is not built
+# yet: on the simulated robot the tabletop grasp alone prepares it.
 name: lean_against_wall
 description: >-
   Carry the held book to the wall board, stand it on its fore-edge against the wall, let go.
 world:
   object: book
+  scene: bimanual_table_placements  # the wall and the bin
   # models.book.BookRanges fields: (lo, hi), uniform; small paperbacks to hardcovers
   ranges:
     width: [0.15, 0.19]
@@ -39,7 +41,7 @@ reward:
          hold_seconds: 1.0, min_fraction: 0.9}
   placed: {arm: right, max_force_N: 0.5, hold_seconds: 0.5}
   # the wall's robot-facing face at x, centred at y, [0, width, height] (m), world frame
-  furniture: {x: 0.95, y: 0.0, z: 0.75, size: [0.0, 0.6, 0.3]}
+  furniture: {x: 0.86, y: -0.42, z: 0.75, size: [0.0, 0.40, 0.25]}
   stand: {max_tilt_deg: 35.0, max_gap_m: 0.03}
 learning: {alpha: 15.0, cv_folds: 5, h_init: 200.0, gamma: 0.0, reward_success: 1000.0,
            reward_failure: -30.0, threshold: 0.9, window: 20}
