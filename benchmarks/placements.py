@@ -6,7 +6,9 @@ bin), run ``book_grasp``; if its force-measured reward says the book is held, ru
 skill(s). With ``--skill both`` the state after the grasp is cloned and each placement starts
 from the same grasp. Trials whose grasp failed are counted and skipped.
 
-Success is the experimenter's ground truth for now (the camera would see the same):
+Each placement is scored twice: by the tasks' own measured reward (``measured``: the camera's
+view of the book at the skill's end and the empty wrist, ``tasks.vocabulary.measured_reward``,
+what the learner is given) and by the experimenter's ground truth:
 
 - ``drop_into_box``: one second after the hand opens and at the skill's end, the book's centre
   of mass is inside the bin's inner footprint and below its rim, and the book is at rest.
