@@ -272,9 +272,9 @@ class FurnitureSpec:
 class StandThresholds:
     """When a released object stands at a wall: the wrist is empty (``placed.max_force_N``
     over ``placed.hold_seconds``), the object's tilt from vertical is at most
-    ``max_tilt_deg`` (its covers upright) and the camera's frame of it (on one of its
-    covers) is within its thickness plus ``max_gap_m`` of the wall's face, inside the
-    wall's width."""
+    ``max_tilt_deg`` (its covers upright) and its top edge (from the camera's frame of it,
+    mid-height on one cover, its outline and tilt) is within ``max_gap_m`` of the wall's
+    face, inside the wall's width."""
 
     max_tilt_deg: float = 35.0
     max_gap_m: float = 0.03
@@ -312,9 +312,12 @@ def stands_at_wall_reward(log: HapticLog, views: Mapping[str, list], wall: Furni
         return Reward(False, "empty haptic log", {"median_force_N": 0.0})
     med = float(np.median(np.linalg.norm(F[t >= t[-1] - th.hold_seconds], axis=1)))
     x, y = (float(v) for v in views["object"][:2])
-    thickness = float(views["object_size"][2])
-    tilt = math.degrees(math.asin(min(1.0, abs(float(views["object_up"])))))
-    gap = wall.x - x - thickness  # the frame is on one cover: 0 .. thickness at the wall
+    height, thickness = float(views["object_size"][0]), float(views["object_size"][2])
+    up = min(1.0, abs(float(views["object_up"])))
+    tilt = math.degrees(math.asin(up))
+    # The camera's frame is mid-height on one cover; a book leaning on the wall touches it
+    # at its top edge, (height / 2) sin(tilt) nearer the wall than the frame.
+    gap = wall.x - x - thickness - height / 2 * up
     details = {"median_force_N": med, "tilt_deg": tilt, "gap_m": gap}
     if med >= th.max_force_N:
         return Reward(False, f"the wrist still reads {med:.2f} N: not let go", details)
