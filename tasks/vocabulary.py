@@ -198,13 +198,15 @@ class PlacedThresholds:
         return self
 
 
-def placed_reward(log: HapticLog, views: Mapping[str, list], th: PlacedThresholds) -> Reward:
+def placed_reward(log: HapticLog, views: Mapping[str, list], th: PlacedThresholds,
+                  names: tuple[str, str] = ("item", "box")) -> Reward:
     """Success when the wrist is empty at the end of ``log`` and ``views`` (the cameras when
     the skill ended: ``object`` [x, y, z, yaw], ``object_size`` [sx, sy, height] and
     ``object_up`` (cosine of its tilt) of the box, ``item`` [x, y, z, yaw] of the item) show
     the box upright and the item's centre inside its inner footprint and below its rim.
     ``details``: median force (N), the item's offsets in the box frame (m) and its height
     below the rim (m)."""
+    what, where = names
     d = _arm_log(log, th.arm)
     t, F = np.asarray(d["t"]), np.asarray(d["F"])
     for key in ("object", "object_size", "object_up", "item"):
@@ -221,16 +223,16 @@ def placed_reward(log: HapticLog, views: Mapping[str, list], th: PlacedThreshold
     below = bz + height - iz
     details = {"median_force_N": med, "item_u_m": u, "item_v_m": v, "below_rim_m": below}
     if float(views["object_up"]) < 0.9:
-        return Reward(False, "the box is not upright", details)
+        return Reward(False, f"the {where} is not upright", details)
     if med >= th.max_force_N:
-        return Reward(False, f"the wrist still reads {med:.2f} N: the item was not let go",
+        return Reward(False, f"the wrist still reads {med:.2f} N: the {what} was not let go",
                       details)
     if abs(u) > sx / 2 - th.inset_m or abs(v) > sy / 2 - th.inset_m:
-        return Reward(False, "the item is outside the box footprint", details)
+        return Reward(False, f"the {what} is outside the {where} footprint", details)
     if below < th.below_rim_m:
-        return Reward(False, f"the item is {-below:+.3f} m above the rim: not in the box",
+        return Reward(False, f"the {what} is {-below:+.3f} m above the rim: not in the {where}",
                       details)
-    return Reward(True, "item in the box", details)
+    return Reward(True, f"{what} in the {where}", details)
 
 
 def measured_reward(task, run: SkillRun) -> Reward:
@@ -296,7 +298,7 @@ def in_bin_reward(log: HapticLog, views: Mapping[str, list], bin_: FurnitureSpec
         raise ValueError(f"camera views lack 'object' (have {sorted(views)})")
     container = {"object": [bin_.x, bin_.y, bin_.z, math.radians(bin_.yaw_deg)],
                  "object_size": list(bin_.size), "object_up": 1.0, "item": views["object"]}
-    return placed_reward(log, container, th)
+    return placed_reward(log, container, th, ("book", "bin"))
 
 
 def stands_at_wall_reward(log: HapticLog, views: Mapping[str, list], wall: FurnitureSpec,
