@@ -205,7 +205,7 @@ def placed_reward(log: HapticLog, views: Mapping[str, list], th: PlacedThreshold
     ``object_up`` (cosine of its tilt) of the box, ``item`` [x, y, z, yaw] of the item) show
     the box upright and the item's centre inside its inner footprint and below its rim.
     ``details``: median force (N), the item's offsets in the box frame (m) and its height
-    below the rim (m)."""
+    below the rim (m); ``names``: what and where, for the reasons."""
     what, where = names
     d = _arm_log(log, th.arm)
     t, F = np.asarray(d["t"]), np.asarray(d["F"])
