@@ -71,7 +71,8 @@ def _session_args(args, task, d: Path) -> argparse.Namespace:
     return argparse.Namespace(
         task=task.name, samples_per_state=args.samples_per_state, seed=args.seed,
         mode=None, rollouts=args.rollouts, alpha=None, threshold=None, window=None,
-        batch=None, agent=None, stop_when_learned=None, config=None, overrides=None,
+        batch=getattr(args, "batch", None), agent=None, stop_when_learned=None, config=None,
+        overrides=None,
         resume=(d / FILENAME).is_file(), database_from=None, robot=args.robot,
         fake_options=None)
 

@@ -20,6 +20,8 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--samples-per-state", type=int, default=None, metavar="N")
     p.add_argument("--rollouts", type=int, default=None, metavar="R")
     p.add_argument("--seed", type=int, default=None, metavar="S")
+    p.add_argument("--batch", type=int, default=None, metavar="K",
+                   help="roll-outs per ECM snapshot, run in parallel (see play)")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, metavar="W")
     p.add_argument("--robot", choices=["sim", "fake"], default="sim")
     p.add_argument("--no-record", action="store_true", help="skip the MeshCat recordings")
