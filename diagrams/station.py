@@ -102,13 +102,13 @@ def _set_default_object_poses(plant, ctx, scenario: Scenario, kind, params) -> N
                           [p.x, p.y, z + 1e-4])
     plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName(kind.body), X_WO)
     if kind.lid:
-        X_OL = RigidTransform([0.0, 0.0, params.lid_rest_z() + 5e-4])
+        X_OL = RigidTransform([0.0, 0.0, params.lid_set_z()])
         plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName(kind.lid), X_WO @ X_OL)
     if kind.item:
         q = scenario.item_placement
         plant.SetDefaultFloatingBaseBodyPose(
             plant.GetBodyByName(kind.item),
-            RigidTransform([q.x, q.y, z + params.item_size / 2 + 1e-3]))
+            RigidTransform([q.x, q.y, z + params.item_set_z()]))
 
 
 def make_station(

@@ -19,7 +19,7 @@ import numpy as np
 
 from learning.classifiers import TrainedSensing
 from learning.ecm import ECM
-from tasks.vocabulary import Reward, SkillRun, measured_reward
+from tasks.vocabulary import SkillRun, measured_reward
 
 
 @dc.dataclass
@@ -51,12 +51,12 @@ def join_subskills(ecm: ECM, subskills: dict[str, SubSkill]) -> list[str]:
     return joined
 
 
-def run_subskill(sub: SubSkill, robot, rng: np.random.Generator) -> tuple[SkillRun, Reward]:
+def run_subskill(sub: SubSkill, robot, rng: np.random.Generator) -> SkillRun:
     """The sub-skill's execution pathway on ``robot`` where the object is now: PS picks its
     sensing action, the robot runs it, its classifier labels the log, PS picks its
     preparatory skill, that and its complex skill run; returns the complex skill's run
-    (named after the sub-skill, with every part's summary and the choices made as events)
-    and its own measured reward."""
+    (named after the sub-skill, with every part's summary and the choices made as events,
+    among them whether its own measured reward says it grasped)."""
     wall = time.perf_counter()
     ecm = ECM.from_dict(sub.ecm)
     ecm.rng = rng
@@ -69,31 +69,29 @@ def run_subskill(sub: SubSkill, robot, rng: np.random.Generator) -> tuple[SkillR
         sim += r.sim_seconds
         return r
 
-    def stop(r: SkillRun, why: str) -> tuple[SkillRun, Reward]:
-        out = SkillRun(sub.name, {}, False, why, sim, time.perf_counter() - wall, events,
-                       parts=parts)
-        return out, Reward(False, why)
+    def stop(why: str) -> SkillRun:
+        return SkillRun(sub.name, {}, False, why, sim, time.perf_counter() - wall, events,
+                        parts=parts)
 
     sensing = ecm.choose_sensing()
     r = run(sensing)
     if not r.healthy:
-        return stop(r, f"{sub.name}: {sensing}: {r.reason or 'unhealthy run'}")
+        return stop(f"{sub.name}: {sensing}: {r.reason or 'unhealthy run'}")
     try:
         label = sub.trained[sensing].predict_log(r.sensed_log)
     except ValueError as e:
-        return stop(r, f"{sub.name}: {sensing}: cannot classify its log ({e})")
+        return stop(f"{sub.name}: {sensing}: cannot classify its log ({e})")
     prep = ecm.choose_preparatory(sensing, label)
     events += [("sensing", sensing), ("predicted_state", label), ("preparatory", prep)]
     if prep is not None:
         r = run(prep)
         if not r.healthy:
-            return stop(r, f"{sub.name}: {prep}: {r.reason or 'unhealthy run'}")
+            return stop(f"{sub.name}: {prep}: {r.reason or 'unhealthy run'}")
     g = run(sub.task.complex_skill)
     rew = measured_reward(sub.task, g)
     events.append(("grasped", rew.success))
-    out = SkillRun(sub.name, g.log, g.healthy, g.reason, sim, time.perf_counter() - wall,
-                   events, g.object_pose, g.object_log, g.views_after, parts)
-    return out, rew
+    return SkillRun(sub.name, g.log, g.healthy, g.reason, sim, time.perf_counter() - wall,
+                    events, g.object_pose, g.object_log, g.views_after, parts)
 
 
 class HierarchyRobot:
@@ -105,8 +103,7 @@ class HierarchyRobot:
 
     def run_skill(self, name: str) -> SkillRun:
         if name in self.subskills:
-            run, _ = run_subskill(self.subskills[name], self.base, self.rng)
-            return run
+            return run_subskill(self.subskills[name], self.base, self.rng)
         return self.base.run_skill(name)
 
     def __getattr__(self, name):  # place, reward, true_state, save_recording, close, ...

@@ -63,11 +63,17 @@ class PlayOutcome:
     wall_seconds: dict
 
 
+def missing_skills(task, available: set[str]) -> list[str]:
+    """The skills a session of ``task`` runs that ``available`` lacks (a task that requires
+    a grasp also weighs)."""
+    needed = [*task.skills(), *(["weigh"] if task.requires_grasp else [])]
+    return [s for s in needed if s not in available]
+
+
 def check_skills(task, config: PlayConfig, available: set[str]) -> None:
     """Raise PlayError naming every skill of the task missing from the skill library, or a
     robot-prepared database for a task whose states the robot cannot prepare."""
-    needed = [*task.skills(), *(["weigh"] if task.requires_grasp else [])]
-    missing = [s for s in needed if s not in available]
+    missing = missing_skills(task, available)
     if missing:
         raise PlayError(f"task {task.name!r}: skill(s) {missing} not in the skill library "
                         f"(has {sorted(available)})")

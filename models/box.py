@@ -107,6 +107,19 @@ class BoxParams:
         """z of the lid frame (the plane its feet touch) when the lid rests on the walls."""
         return self.height
 
+    # Where a supervisor sets the parts down: just above their rest (they settle onto it).
+    def lid_set_z(self) -> float:
+        """z of the lid frame above the box-body frame when it is put on (0.5 mm above rest)."""
+        return self.lid_rest_z() + 5e-4
+
+    def lid_aside_z(self) -> float:
+        """z of the lid frame above the table when it is put down alone (on its rim)."""
+        return self.lid_rest_z() - self.skirt_gap + 5e-4
+
+    def item_set_z(self) -> float:
+        """z of the bar's centre above the table when it is put down (1 mm above rest)."""
+        return self.item_size / 2 + 1e-3
+
     def top_z(self) -> float:
         """z of the closed box's top face."""
         return self.height + self.foot_height + self.lid_wall

@@ -58,11 +58,10 @@ def goal_factory(kind: str, task, subskills: dict):
 
 
 def _missing_skills(kind: str, task) -> list[str]:
+    from learning.session import missing_skills
     from robotplay.session import make_factory
 
-    have = make_factory(kind, task).available_skills()
-    needed = [*task.skills(), *(["weigh"] if task.requires_grasp else [])]
-    return [s for s in needed if s not in have]
+    return missing_skills(task, make_factory(kind, task).available_skills())
 
 
 def _session_args(args, task, d: Path) -> argparse.Namespace:
@@ -101,7 +100,6 @@ def run_hierarchy(args) -> dict:
         task, cfg, factory, store = open_session(ns, d)
         if task.requires_grasp:
             factory = goal_factory(args.robot, task, subs)
-            store.set_meta("grasp_models", {n: f"../{s.task.name}" for n, s in subs.items()})
         print(f"== {task.name}: {task.summary_line()}", flush=True)
         with store:
             summary = play_session(task, cfg, factory, store, d, workers=args.workers,

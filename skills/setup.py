@@ -25,13 +25,13 @@ def prepare_state(world, task, state: str, x: float, y: float, yaw_deg: float) -
     p = world.object_params
     if kind.lid:
         if spec.lid == "on":
-            poses[kind.lid] = X_WO @ RigidTransform([0.0, 0.0, p.lid_rest_z() + 5e-4])
+            poses[kind.lid] = X_WO @ RigidTransform([0.0, 0.0, p.lid_set_z()])
         else:
             ax, ay = task.world.aside
-            poses[kind.lid] = world.on_table(ax, ay, 0.0, p.lid_rest_z() - p.skirt_gap + 5e-4)
+            poses[kind.lid] = world.on_table(ax, ay, 0.0, p.lid_aside_z())
     if kind.item:
         ix, iy = task.world.item
-        poses[kind.item] = world.on_table(ix, iy, 0.0, p.item_size / 2 + 1e-3)
+        poses[kind.item] = world.on_table(ix, iy, 0.0, p.item_set_z())
     world.set_body_poses(poses)
 
 

@@ -78,6 +78,19 @@ def state_of_yaw(yaw_deg: float, state_yaws: Mapping[str, float]) -> str:
 
 
 # ---- the force-measured reward ------------------------------------------------------------
+def _check_arm_and_positive(th, where: str, positive: tuple[str, ...]):
+    """Check a thresholds' ``arm`` and its ``positive`` fields; returns its error raiser."""
+    def bad(field: str, why: str):
+        raise ValueError(f"{where}.{field} = {getattr(th, field)!r}: {why}")
+
+    if th.arm not in ARMS:
+        bad("arm", f"must be one of {list(ARMS)}")
+    for f in positive:
+        if not (math.isfinite(getattr(th, f)) and getattr(th, f) > 0):
+            bad(f, "must be > 0")
+    return bad
+
+
 @dc.dataclass
 class RewardThresholds:
     """When the wrist force says an object is held.
@@ -97,14 +110,7 @@ class RewardThresholds:
     min_fraction: float = 0.9
 
     def validate(self, where: str = "reward") -> "RewardThresholds":
-        def bad(field: str, why: str):
-            raise ValueError(f"{where}.{field} = {getattr(self, field)!r}: {why}")
-
-        if self.arm not in ARMS:
-            bad("arm", f"must be one of {list(ARMS)}")
-        for f in ("min_force_N", "hold_seconds"):
-            if not (math.isfinite(getattr(self, f)) and getattr(self, f) > 0):
-                bad(f, "must be > 0")
+        bad = _check_arm_and_positive(self, where, ("min_force_N", "hold_seconds"))
         if not (math.isfinite(self.min_lift_m) and self.min_lift_m >= 0):
             bad("min_lift_m", "must be >= 0")
         if not self.max_force_N > self.min_force_N:
@@ -184,14 +190,7 @@ class PlacedThresholds:
     below_rim_m: float = 0.005
 
     def validate(self, where: str = "reward.placed") -> "PlacedThresholds":
-        def bad(field: str, why: str):
-            raise ValueError(f"{where}.{field} = {getattr(self, field)!r}: {why}")
-
-        if self.arm not in ARMS:
-            bad("arm", f"must be one of {list(ARMS)}")
-        for f in ("max_force_N", "hold_seconds"):
-            if not (math.isfinite(getattr(self, f)) and getattr(self, f) > 0):
-                bad(f, "must be > 0")
+        bad = _check_arm_and_positive(self, where, ("max_force_N", "hold_seconds"))
         for f in ("inset_m", "below_rim_m"):
             if not (math.isfinite(getattr(self, f)) and 0 <= getattr(self, f) <= 0.05):
                 bad(f, "must be in [0, 0.05] m")
