@@ -230,7 +230,8 @@ class ExperimentStore:
             mine, theirs = self.config(), src.config()
             clash = {k: (mine.get(k), theirs.get(k)) for k in DATABASE_FIELDS
                      if mine.get(k) != theirs.get(k)}
-            my_task, their_task = self.get_meta("task") or {}, src.get_meta("task") or {}
+            my_task = _with_defaults(self.get_meta("task") or {})
+            their_task = _with_defaults(src.get_meta("task") or {})
             clash.update({f"task.{k}": ("this task's", "another")
                           for k in DATABASE_TASK_FIELDS
                           if my_task.get(k) != their_task.get(k)})
@@ -372,3 +373,14 @@ class ExperimentStore:
     def counts(self) -> dict[str, int]:
         return {t: self.conn.execute(f"SELECT count(*) FROM {t}").fetchone()[0]
                 for t in ("books", "samples", "preps", "classifiers", "rollouts", "ecm")}
+
+
+def _with_defaults(task: dict) -> dict:
+    """A stored task as today's loader reads it (fields added since then take their
+    defaults), so a database from an older session stays reusable; as stored if it no
+    longer loads."""
+    from tasks.task import TaskError, task_from_dict
+    try:
+        return task_from_dict(task).to_dict() if task else task
+    except TaskError:
+        return task
