@@ -132,6 +132,26 @@ def test_database_from_reuses_the_samples_and_runs_training_and_rollouts_anew(
                                                       str(model), "--out", str(out)])
 
 
+def test_database_from_an_older_store_whose_task_lacks_fields_added_since(model, tmp_path):
+    """A store written before a task field existed (here world.scene/item/aside and the
+    states' lid) is read with today's defaults, so its database stays reusable."""
+    import shutil
+    old = tmp_path / "old"
+    shutil.copytree(model, old)
+    with ExperimentStore.open(old) as st:
+        task = st.get_meta("task")
+        for k in ("scene", "item", "aside"):
+            task["world"].pop(k)
+        for state in task["states"]:
+            state.pop("lid")
+        st.set_meta("task", task)
+    out = tmp_path / "reuse_old"
+    assert play_cli("--samples-per-state", 5, "--rollouts", 3, "--seed", 4,
+                    "--database-from", old, "--no-record", "--out", out) == 0
+    with ExperimentStore.open(out) as b:
+        assert b.get_meta("database_from")["books"] == 5
+
+
 def _write(path: Path, text: str) -> Path:
     path.write_text(text)
     return path
