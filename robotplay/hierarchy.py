@@ -67,23 +67,31 @@ def _missing_skills(kind: str, task) -> list[str]:
 def _session_args(args, task, d: Path) -> argparse.Namespace:
     from robotplay.store import FILENAME
 
+    resume = (d / FILENAME).is_file()
+    source = (getattr(args, "database_sources", None) or {}).get(task.name)
     return argparse.Namespace(
         task=task.name, samples_per_state=args.samples_per_state, seed=args.seed,
         mode=None, rollouts=args.rollouts, alpha=None, threshold=None, window=None,
         batch=getattr(args, "batch", None), agent=None, stop_when_learned=None, config=None,
         overrides=None,
-        resume=(d / FILENAME).is_file(), database_from=None, robot=args.robot,
+        resume=resume, database_from=None if resume else source, robot=args.robot,
         fake_options=None)
 
 
 def run_hierarchy(args) -> dict:
     """Learn every task of ``args.goal`` in order (resuming or reusing finished ones)."""
+    from learning.config import PlayError
     from robotplay.session import open_session, play_session
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     doc = {"goals": list(args.goal), "tasks": {}}
-    for task in plan(args.goal):
+    tasks = plan(args.goal)
+    unknown = set(getattr(args, "database_sources", None) or {}) - {t.name for t in tasks}
+    if unknown:
+        raise PlayError(f"--database-from {sorted(unknown)}: not a task these goals learn "
+                        f"({', '.join(t.name for t in tasks)})")
+    for task in tasks:
         d = out / task.name
         subs = load_subskills(task, out) if task.requires_grasp else {}
         learned = [n for n, s in subs.items() if s.learned]

@@ -24,6 +24,9 @@ def add_parser(sub) -> argparse.ArgumentParser:
                    help="roll-outs per ECM snapshot, run in parallel (see play)")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, metavar="W")
     p.add_argument("--robot", choices=["sim", "fake"], default="sim")
+    p.add_argument("--database-from", action="append", default=[], metavar="TASK=DIR",
+                   help="start TASK (if new in --out) with the haptic database of the session "
+                        "in DIR (see play --database-from; repeatable)")
     p.add_argument("--no-record", action="store_true", help="skip the MeshCat recordings")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.add_argument("--out", required=True, metavar="DIR")
@@ -37,6 +40,13 @@ def run(args) -> int:
 
     if not 1 <= args.workers <= 64:
         raise UserError(f"--workers {args.workers} not in [1, 64]")
+    sources = {}
+    for spec in args.database_from:
+        name, sep, path = spec.partition("=")
+        if not sep or not name or not path:
+            raise UserError(f"--database-from {spec!r}: expected TASK=DIR")
+        sources[name] = path
+    args.database_sources = sources
     try:
         doc = run_hierarchy(args)
     except (PlayError, StoreError) as e:

@@ -74,6 +74,24 @@ def test_execute_a_placement_runs_its_learned_grasp(tree, capsys):
     assert doc["true_state_after_prep"] == "binding"  # the grasp's own preparation
 
 
+def test_a_new_task_can_start_with_another_sessions_database(tree, tmp_path, capsys):
+    out = tmp_path / "lean_only"
+    out.mkdir()
+    for grasp in ("book_grasp", "handover_grasp"):  # finished grasps are reused
+        (out / grasp).symlink_to(tree / grasp)
+    argv = ["hierarchy", "--goal", "lean_against_wall", *ARGS, "--out", str(out)]
+    source = tree / "drop_into_box"  # the same book world, states, sensing and sizes
+    assert main([*argv, "--database-from", f"lean_against_wall={source}"]) == 0
+    with ExperimentStore.open(out / "lean_against_wall") as b, ExperimentStore.open(source) as a:
+        assert b.get_meta("database_from")["path"] == source.name
+        assert b.sample_keys() == a.sample_keys() and b.n_rollouts() == 60
+    capsys.readouterr()
+    assert main([*argv, "--database-from", f"box_place={source}"]) == 2
+    assert "not a task these goals learn" in capsys.readouterr().err
+    assert main([*argv, "--database-from", "nonsense"]) == 2
+    assert "expected TASK=DIR" in capsys.readouterr().err
+
+
 def test_a_goal_without_a_learned_grasp_is_skipped(tmp_path):
     out = tmp_path / "short"
     assert main(["hierarchy", "--goal", "drop_into_box", "--robot", "fake",
