@@ -78,6 +78,16 @@ def _session_args(args, task, d: Path) -> argparse.Namespace:
         fake_options=None)
 
 
+def _finished(cfg, store, d: Path) -> bool:
+    """A finished session whose report exists: all its roll-outs done (or it stopped when
+    learned)."""
+    if not (d / "summary.json").is_file() or not store.has_training():
+        return False
+    done = store.n_rollouts()
+    return done >= cfg.rollouts or (cfg.stop_when_learned
+                                    and store.get_meta("learned_at") is not None)
+
+
 def run_hierarchy(args) -> dict:
     """Learn every task of ``args.goal`` in order (resuming or reusing finished ones)."""
     from learning.config import PlayError
@@ -106,6 +116,12 @@ def run_hierarchy(args) -> dict:
             continue
         ns = _session_args(args, task, d)
         task, cfg, factory, store = open_session(ns, d)
+        if _finished(cfg, store, d):  # reused as it is: no new report, no re-recording
+            with store:
+                print(f"== {task.name}: finished, reused from {d}", flush=True)
+            doc["tasks"][task.name] = task_entry(task, json.loads(
+                (d / "summary.json").read_text()))
+            continue
         if task.requires_grasp:
             factory = goal_factory(args.robot, task, subs)
         print(f"== {task.name}: {task.summary_line()}", flush=True)

@@ -60,8 +60,11 @@ def test_running_again_reuses_finished_tasks(tree):
     before = {n: ExperimentStore.open(tree / n).n_rollouts() for n in
               ("book_grasp", "lean_against_wall")}
     doc0 = json.loads((tree / "hierarchy.json").read_text())
+    reports = {n: (tree / n / "summary.json").stat().st_mtime_ns for n in before}
     assert hierarchy(tree) == 0
     assert json.loads((tree / "hierarchy.json").read_text()) == doc0
+    # reused as they are: their reports are not written again
+    assert {n: (tree / n / "summary.json").stat().st_mtime_ns for n in before} == reports
     for n, k in before.items():
         assert ExperimentStore.open(tree / n).n_rollouts() == k
 
