@@ -3,19 +3,32 @@
 Data: scikit-learn's bundled classification sets (iris, wine, breast_cancer, digits) and
 synthetic multi-class problems from ``make_classification`` (20 features, 10 informative,
 5 redundant, 2 clusters per class; 3, 5 and 10 classes; 200, 500, 1000 and 2000 samples;
-seeds 0, 1, 2). Each set is split 75 / 25 (stratified, seeded). Both models get a
-StandardScaler front end; C and the kernel width are chosen by a 3-fold stratified grid
-search on the training split only (the same folds for both); the tuned pipeline is refitted
-on the whole training split and scored on the held-out 25 %.
+seeds 0, 1, 2).
 
-Timings are of the tuned pipelines on the training split, BLAS limited to one thread, MMR
-and SVC fitted in turn (A B A B ...) so that drifts in the machine's speed hit both; the
-median of the repeats is reported, as wall-clock and as CPU (process) time. MMR
-ConvergenceWarnings are counted (grid search and timed fits), not hidden.
+Protocol (the same for both models): every problem is split by a stratified, shuffled
+4-fold outer cross-validation (seeded by the problem's seed), so that each sample is a test
+sample exactly once and each outer training split holds 75 % of the data. On every outer
+training split both models (each behind a StandardScaler) get a grid search over C and the
+kernel width with the *same* 3-fold stratified inner folds (grids of 48 and 45 points, kept
+in the JSON config); the tuned pipeline is refitted on the whole outer training split and
+scored on its test fold.
+
+Accuracy gap of a problem: the mean over the outer folds of (MMR accuracy - SVC accuracy)
+on the same test fold (paired), with its standard error std(ddof=1) / sqrt(folds); the
+folds share training data, so this SE is a rough (optimistic) guide. A problem counts as
+"within 2 points" when its mean gap is >= -0.02; ``within_2_points_2se`` counts those whose
+mean gap + 2 SE is >= -0.02 (not significantly worse than 2 points).
+
+Fit time: the fit of the final, tuned pipeline (scaler + model, chosen hyper-parameters)
+on an outer training split, BLAS limited to one thread, MMR and SVC fitted in turn
+(A B A B ...) so that drifts in the machine's speed hit both; the median over the repeats
+and outer folds is reported, as CPU (process) and wall-clock time, and the problem's fit
+ratio is MMR / SVC. The whole grid searches are timed too (``tune_s``, not in the ratio).
+MMR ConvergenceWarnings are counted (grid search and timed fits), not hidden.
 
 Prints a table and writes benchmarks/results/mmr.json.
 
-    .venv/bin/python benchmarks/mmr.py                  # everything (about 15 minutes)
+    .venv/bin/python benchmarks/mmr.py                  # everything (about 25 minutes)
     .venv/bin/python benchmarks/mmr.py --only iris syn_500_5_0 --repeats 3
 """
 
@@ -38,7 +51,7 @@ from sklearn.datasets import (
     make_classification,
 )
 from sklearn.exceptions import ConvergenceWarning
-from sklearn.model_selection import GridSearchCV, StratifiedKFold, train_test_split
+from sklearn.model_selection import GridSearchCV, StratifiedKFold
 from sklearn.pipeline import make_pipeline
 from sklearn.preprocessing import StandardScaler
 from sklearn.svm import SVC
@@ -101,8 +114,8 @@ def _clock(fn) -> tuple[float, float]:
 
 
 def time_models(best: dict, Xtr, ytr, Xte, repeats: int) -> tuple[dict, int]:
-    """Median wall / CPU seconds of fit and predict of the tuned pipelines, the models
-    interleaved; also the ConvergenceWarnings of the timed fits."""
+    """Wall / CPU seconds of every timed fit and predict of the tuned pipelines, the
+    models interleaved; also the ConvergenceWarnings of the timed fits."""
     times = {m: {"fit_wall": [], "fit_cpu": [], "predict_wall": [], "predict_cpu": []}
              for m in best}
     with warnings.catch_warnings(record=True) as caught:
@@ -116,37 +129,60 @@ def time_models(best: dict, Xtr, ytr, Xte, repeats: int) -> tuple[dict, int]:
                 times[m]["predict_wall"].append(w)
                 times[m]["predict_cpu"].append(c)
     n_warn = sum(issubclass(w.category, ConvergenceWarning) for w in caught)
-    return {m: {k: float(np.median(v)) for k, v in t.items()} for m, t in times.items()}, \
-        n_warn
+    return times, n_warn
 
 
-def bench(name: str, X, y, seed: int, repeats: int) -> dict:
-    Xtr, Xte, ytr, yte = train_test_split(X, y, test_size=0.25, random_state=seed,
-                                          stratify=y)
-    row = {"data": name, "n_train": len(ytr), "n_test": len(yte),
-           "n_features": X.shape[1], "n_classes": int(np.unique(y).size)}
-    best = {}
+def bench_fold(Xtr, ytr, Xte, yte, seed: int, repeats: int) -> dict:
+    """Both models tuned on one outer training split, scored on its test fold, timed."""
+    fold, best = {}, {}
     for model in MODELS:
         search, tune_s, n_warn = tune(model, Xtr, ytr, seed)
-        est = search.best_estimator_
-        best[model] = est
-        row[model] = {"best_params": {k.split("__", 1)[1]: v
-                                      for k, v in search.best_params_.items()},
-                      "cv_accuracy": float(search.best_score_),
-                      "test_accuracy": float(np.mean(est.predict(Xte) == yte)),
-                      "tune_s": tune_s, "convergence_warnings": n_warn}
+        best[model] = search.best_estimator_
+        fold[model] = {"best_params": {k.split("__", 1)[1]: v
+                                       for k, v in search.best_params_.items()},
+                       "cv_accuracy": float(search.best_score_),
+                       "test_accuracy": float(np.mean(best[model].predict(Xte) == yte)),
+                       "tune_s": tune_s, "convergence_warnings": n_warn}
     times, n_warn = time_models(best, Xtr, ytr, Xte, repeats)
     for model in MODELS:
-        row[model].update(times[model])
+        fold[model]["times"] = times[model]
     mmr = best["MMR"].steps[-1][1]
-    row["MMR"]["convergence_warnings"] += n_warn
-    row["MMR"].update({"solver": mmr.solver_, "n_iter": int(mmr.n_iter_),
-                       "n_support": int(mmr.support_.size),
-                       "kkt_violation": float(mmr.kkt_violation_)})
-    row["SVC"]["n_support"] = int(best["SVC"].steps[-1][1].n_support_.sum())
-    row["accuracy_gap"] = row["MMR"]["test_accuracy"] - row["SVC"]["test_accuracy"]
+    fold["MMR"]["convergence_warnings"] += n_warn
+    fold["MMR"].update({"solver": mmr.solver_, "n_iter": int(mmr.n_iter_),
+                        "n_support": int(mmr.support_.size),
+                        "kkt_violation": float(mmr.kkt_violation_)})
+    fold["SVC"]["n_support"] = int(best["SVC"].steps[-1][1].n_support_.sum())
+    return fold
+
+
+def bench(name: str, X, y, seed: int, repeats: int, n_splits: int) -> dict:
+    """One problem over the seeded outer folds (see the module docstring)."""
+    outer = StratifiedKFold(n_splits, shuffle=True, random_state=seed)
+    folds = [bench_fold(X[tr], y[tr], X[te], y[te], seed, repeats)
+             for tr, te in outer.split(X, y)]
+    row = {"data": name, "n_samples": len(y), "n_train": int(round(len(y) * (1 - 1 / n_splits))),
+           "n_test_per_fold": int(round(len(y) / n_splits)), "n_features": X.shape[1],
+           "n_classes": int(np.unique(y).size), "n_splits": n_splits}
+    for model in MODELS:
+        acc = np.array([f[model]["test_accuracy"] for f in folds])
+        times = {k: float(np.median(np.concatenate([f[model]["times"][k] for f in folds])))
+                 for k in folds[0][model]["times"]}
+        row[model] = {"test_accuracy": float(acc.mean()), "fold_accuracy": acc.tolist(),
+                      "best_params": [f[model]["best_params"] for f in folds],
+                      "cv_accuracy": float(np.mean([f[model]["cv_accuracy"] for f in folds])),
+                      "tune_s": float(sum(f[model]["tune_s"] for f in folds)),
+                      "convergence_warnings": int(sum(f[model]["convergence_warnings"]
+                                                      for f in folds)),
+                      **times}
+    row["MMR"].update({k: [f["MMR"][k] for f in folds]
+                       for k in ("solver", "n_iter", "n_support", "kkt_violation")})
+    row["SVC"]["n_support"] = [f["SVC"]["n_support"] for f in folds]
+    gaps = np.array(row["MMR"]["fold_accuracy"]) - np.array(row["SVC"]["fold_accuracy"])
+    row["accuracy_gap"] = float(gaps.mean())
+    row["accuracy_gap_se"] = float(gaps.std(ddof=1) / np.sqrt(gaps.size))
     row["fit_ratio_wall"] = row["MMR"]["fit_wall"] / row["SVC"]["fit_wall"]
     row["fit_ratio_cpu"] = row["MMR"]["fit_cpu"] / row["SVC"]["fit_cpu"]
+    row["tune_ratio"] = row["MMR"]["tune_s"] / row["SVC"]["tune_s"]
     return row
 
 
@@ -157,28 +193,35 @@ def _fmt_params(p: dict) -> str:
 def print_row(r: dict) -> None:
     m, s = r["MMR"], r["SVC"]
     print(f"{r['data']:>15} {r['n_train']:5d} | MMR {m['test_accuracy']:.3f} "
-          f"(cv {m['cv_accuracy']:.3f}) {_fmt_params(m['best_params']):>18} | SVC "
+          f"(cv {m['cv_accuracy']:.3f}) {_fmt_params(m['best_params'][0]):>18} | SVC "
           f"{s['test_accuracy']:.3f} (cv {s['cv_accuracy']:.3f}) "
-          f"{_fmt_params(s['best_params']):>20} | gap {100 * r['accuracy_gap']:+5.1f} | "
-          f"fit {1e3 * m['fit_cpu']:7.1f} / {1e3 * s['fit_cpu']:7.1f} ms "
-          f"(x{r['fit_ratio_cpu']:.2f}) | predict {1e3 * m['predict_cpu']:6.1f} / "
-          f"{1e3 * s['predict_cpu']:6.1f} ms | {m['solver']} warn "
-          f"{m['convergence_warnings']}", flush=True)
+          f"{_fmt_params(s['best_params'][0]):>20} | gap {100 * r['accuracy_gap']:+5.1f} "
+          f"+- {100 * r['accuracy_gap_se']:3.1f} | fit {1e3 * m['fit_cpu']:7.1f} / "
+          f"{1e3 * s['fit_cpu']:7.1f} ms (x{r['fit_ratio_cpu']:.2f}) | predict "
+          f"{1e3 * m['predict_cpu']:6.1f} / {1e3 * s['predict_cpu']:6.1f} ms | "
+          f"{'/'.join(sorted(set(m['solver'])))} warn {m['convergence_warnings']}", flush=True)
 
 
 def summarise(rows: list[dict]) -> dict:
     gaps = np.array([r["accuracy_gap"] for r in rows])
+    se = np.array([r["accuracy_gap_se"] for r in rows])
     ratio = np.array([r["fit_ratio_cpu"] for r in rows])
     ratio_w = np.array([r["fit_ratio_wall"] for r in rows])
     return {"n_problems": len(rows),
             "mean_accuracy_gap": float(gaps.mean()),
             "worst_accuracy_gap": float(gaps.min()),
             "within_2_points": int(np.sum(gaps >= -0.02 - 1e-12)),
+            "within_2_points_2se": int(np.sum(gaps + 2 * se >= -0.02 - 1e-12)),
+            "outside_2_points": {r["data"]: [r["accuracy_gap"], r["accuracy_gap_se"]]
+                                 for r in rows if r["accuracy_gap"] < -0.02 - 1e-12},
             "median_fit_ratio_cpu": float(np.median(ratio)),
             "max_fit_ratio_cpu": float(ratio.max()),
             "fit_not_slower_cpu": int(np.sum(ratio <= 1.0)),
             "median_fit_ratio_wall": float(np.median(ratio_w)),
+            "max_fit_ratio_wall": float(ratio_w.max()),
             "fit_not_slower_wall": int(np.sum(ratio_w <= 1.0)),
+            "tune_ratio_total": float(sum(r["MMR"]["tune_s"] for r in rows)
+                                      / sum(r["SVC"]["tune_s"] for r in rows)),
             "mmr_convergence_warnings": int(sum(r["MMR"]["convergence_warnings"]
                                                 for r in rows))}
 
@@ -186,7 +229,9 @@ def summarise(rows: list[dict]) -> dict:
 def main(argv: list[str] | None = None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--only", nargs="*", help="problem names (e.g. iris syn_500_5_0)")
-    ap.add_argument("--repeats", type=int, default=7, help="timed fits per model")
+    ap.add_argument("--repeats", type=int, default=3,
+                    help="timed fits per model and outer fold")
+    ap.add_argument("--splits", type=int, default=4, help="outer stratified folds")
     ap.add_argument("--out", type=Path, default=RESULTS / "mmr.json")
     args = ap.parse_args(argv)
     rows = []
@@ -194,13 +239,24 @@ def main(argv: list[str] | None = None) -> dict:
           "fit CPU MMR / SVC (ratio) | predict CPU | MMR solver, warnings")
     with threadpool_limits(1):
         for name, X, y, seed in datasets(args.only):
-            rows.append(bench(name, X, y, seed, args.repeats))
+            rows.append(bench(name, X, y, seed, args.repeats, args.splits))
             print_row(rows[-1])
     summary = summarise(rows)
     print(json.dumps(summary, indent=1))
     doc = {"config": {"grids": {m: g for m, (_, g) in MODELS.items()},
-                      "synthetic": {**SYNTHETIC, **SYNTHETIC_ARGS}, "test_size": 0.25,
-                      "cv": "StratifiedKFold(3, shuffle=True, random_state=split seed)",
+                      "mmr_defaults": MODELS["MMR"][0]().get_params(),
+                      "synthetic": {**SYNTHETIC, **SYNTHETIC_ARGS},
+                      "outer_cv": f"StratifiedKFold({args.splits}, shuffle=True, "
+                                  "random_state=problem seed), paired: both models on "
+                                  "the same folds",
+                      "inner_cv": "StratifiedKFold(3, shuffle=True, random_state=problem "
+                                  "seed), the same folds for both models",
+                      "accuracy_gap": "mean over the outer folds of MMR - SVC test "
+                                      "accuracy on the same fold; se = std(ddof=1) / "
+                                      "sqrt(folds); within 2 points: mean gap >= -0.02",
+                      "fit_time": "fit of the tuned pipeline (StandardScaler + model) on "
+                                  "an outer training split, median over repeats x folds, "
+                                  "models interleaved; ratio = MMR / SVC",
                       "repeats": args.repeats, "blas_threads": 1,
                       "python": platform.python_version(), "numpy": np.__version__,
                       "sklearn": sklearn.__version__},

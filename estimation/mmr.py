@@ -10,9 +10,10 @@ and a new x is labelled argmax_c sum_i a_i K_Y(y_i, c) K_X(x_i, x).
 Outputs are one-hot vectors, centred by the training class frequencies and L2-normalised
 (linear output kernel). Inputs are split into *views* (column subsets); each view is centred
 with its training mean and then normalised (``normalize``): by default divided by the
-root-mean-square norm of its centred training rows, one number per view, so that the rows
-keep their relative norms and ``sigma`` is relative to the data's spread. A kernel is
-evaluated per view and the view kernels are multiplied.
+root-mean-square norm of its centred training rows (one number per view) and *lifted* onto
+the unit sphere of one more dimension (the row [z, lift] / |[z, lift]|), so that ``sigma``
+is relative to the data's spread and each row's direction dominates while its norm still
+counts. A kernel is evaluated per view and the view kernels are multiplied.
 
 The dual has box constraints only (no bias term). It is solved to a largest KKT violation
 (projected gradient) <= ``tol`` by libsvm's SMO (the problem is handed to
@@ -24,6 +25,7 @@ coordinate ascent; ``solver="auto"`` picks SMO or MPRGP from the dual matrix.
 
 from __future__ import annotations
 
+import numbers
 import warnings
 from collections.abc import Sequence
 
@@ -42,70 +44,24 @@ from estimation.mmr_dual import (
     solve_dual_newton,
     solve_dual_smo,
 )
+from estimation.mmr_kernels import (
+    View,
+    dot_kernel,
+    lift_rows,
+    normalise_rows,
+    output_codes,
+    view_indices,
+)
 
 KERNELS = ("linear", "gaussian", "polynomial")
 SOLVERS = ("auto", "smo", "mprgp", "lbfgsb", "newton", "cd")
-NORMALIZATIONS = ("scale", "sphere", "none")
+NORMALIZATIONS = ("lift", "scale", "sphere", "none")
 # solver="auto": MPRGP when the dual matrix is close to diagonal (RMS off-diagonal row norm
 # below this; it then converges in a few dozen matrix-vector products), SMO otherwise.
 AUTO_MPRGP_BELOW = 1.8
 _BLOCK = 128  # rows per block of the training Gram matrix
 _SMALL = 512  # solver="auto" looks at the whole dual matrix up to this many samples
 
-View = slice | Sequence[int] | np.ndarray
-
-
-def _view_indices(views: Sequence[View] | None, n_features: int) -> list[np.ndarray]:
-    """Column index arrays of each view (default: one view with every column)."""
-    if views is None:
-        return [np.arange(n_features)]
-    if isinstance(views, slice | np.ndarray) or len(views) == 0:
-        raise ValueError("views must be a non-empty list of slices or index arrays")
-    out = []
-    for k, v in enumerate(views):
-        if isinstance(v, slice):
-            idx = np.arange(n_features)[v]
-        else:
-            idx = np.asarray(v)
-            if idx.ndim != 1 or not np.issubdtype(idx.dtype, np.integer):
-                raise ValueError(f"view {k} must be a slice or a 1-D array of column indices")
-            if idx.size and (idx.min() < -n_features or idx.max() >= n_features):
-                raise ValueError(f"view {k} indexes a column outside 0..{n_features - 1}")
-            idx = np.arange(n_features)[idx]
-        if idx.size == 0:
-            raise ValueError(f"view {k} selects no column of the {n_features} features")
-        out.append(idx)
-    return out
-
-
-def _normalise_rows(Z: np.ndarray) -> np.ndarray:
-    """Scale every row to unit L2 norm; all-zero rows stay zero."""
-    norm = np.linalg.norm(Z, axis=1, keepdims=True)
-    return Z / np.where(norm > 1e-12, norm, 1.0)
-
-
-def _dot_kernel(kernel: str, A: np.ndarray, B: np.ndarray, degree: int, coef0: float,
-                cosine: bool) -> np.ndarray:
-    """Linear or polynomial kernel between the rows of A and B. ``cosine``: normalised in
-    feature space to K(x, x) = 1; otherwise the polynomial is divided by (1 + coef0)^degree
-    (its value for a unit row with itself)."""
-    dot = A @ B.T
-    if not cosine:
-        if kernel == "polynomial":
-            dot = ((dot + coef0) / (1.0 + coef0)) ** degree
-        return dot
-    da = np.einsum("ij,ij->i", A, A)
-    db = np.einsum("ij,ij->i", B, B)
-    if kernel == "polynomial":
-        dot, da, db = (dot + coef0) ** degree, (da + coef0) ** degree, (db + coef0) ** degree
-    scale = np.sqrt(np.outer(da, db))
-    return dot / np.where(scale > 1e-12, scale, 1.0)
-
-
-def _output_codes(n_classes: int, frequencies: np.ndarray) -> np.ndarray:
-    """Centred, L2-normalised one-hot code of every class (row c is phi(class c))."""
-    codes = np.eye(n_classes) - frequencies[None, :]
-    return _normalise_rows(codes)
 
 
 class MMRClassifier(ClassifierMixin, BaseEstimator):
@@ -117,13 +73,18 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
     kernel : "linear", "gaussian" or "polynomial", or one name per view.
     sigma : Gaussian width, K = exp(-|x - z|^2 / (2 sigma^2)) on the normalised rows (with
         ``normalize="scale"`` the mean squared distance between two training rows is 2, so
-        sigma = 1 / sqrt(2) matches SVC's ``gamma="scale"``).
+        sigma = 1 / sqrt(2) matches SVC's ``gamma="scale"``; with "lift" and "sphere" the
+        rows are unit vectors, |x - z|^2 = 2 - 2 cos(x, z)).
     degree, coef0 : polynomial kernel ((<x, z> + coef0) / (1 + coef0)) ** degree (with
         ``normalize="sphere"``: (<x, z> + coef0) ** degree normalised to K(x, x) = 1).
     views : None (one view, every column) or a list of slices / integer index arrays, one
         per view; the view kernels are multiplied.
     normalize : what is done to each view after centring it with its training mean:
-        "scale" (default): divide it by the root-mean-square norm of its centred training
+        "lift" (default): "scale", then append the constant ``lift`` to every row and
+        project it to unit L2 norm (the direction of a row dominates, its norm is kept as
+        the angle to the appended axis; chosen from benchmarks/mmr.py, where it beat
+        "scale" on 10-class and "sphere" on low-dimensional data);
+        "scale": divide it by the root-mean-square norm of its centred training
         rows (one number per view; rows keep their relative norms, sigma becomes relative
         to the spread of the data, views of different units weigh alike);
         "sphere": project every row to unit L2 norm (discards each row's norm; linear and
@@ -139,6 +100,8 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         (1e-3 like SVC's default; libsvm's own criterion is the same quantity).
     max_iter : iteration limit (SMO steps, L-BFGS-B or Newton iterations, or coordinate
         sweeps); None: no limit for SMO, 10 000 for the others.
+    lift : height of the appended coordinate with ``normalize="lift"``, relative to the
+        RMS norm of the centred rows (positive; 0.5 from the benchmark; ignored otherwise).
 
     Attributes
     ----------
@@ -152,10 +115,10 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
     """
 
     def __init__(self, C: float = 1.0, kernel: str | Sequence[str] = "gaussian",
-                 sigma: float = 1.0, degree: int = 2, coef0: float = 1.0,
-                 views: Sequence[View] | None = None, normalize: str = "scale",
+                 sigma: float = 0.5, degree: int = 2, coef0: float = 1.0,
+                 views: Sequence[View] | None = None, normalize: str = "lift",
                  solver: str = "auto", tol: float = 1e-3,
-                 max_iter: int | None = None) -> None:
+                 max_iter: int | None = None, lift: float = 0.5) -> None:
         self.C = C
         self.kernel = kernel
         self.sigma = sigma
@@ -166,6 +129,7 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         self.solver = solver
         self.tol = tol
         self.max_iter = max_iter
+        self.lift = lift
 
     # -- helpers -------------------------------------------------------------------------
     def _kernels(self, n_views: int) -> list[str]:
@@ -189,6 +153,9 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         if not isinstance(self.normalize, str) or self.normalize not in NORMALIZATIONS:
             raise ValueError(f"normalize must be one of {NORMALIZATIONS}, got "
                              f"{self.normalize!r}")
+        if not (isinstance(self.lift, numbers.Real) and np.isfinite(self.lift)
+                and self.lift > 0):
+            raise ValueError(f"lift must be a positive finite number, got {self.lift!r}")
         if self.solver not in SOLVERS:
             raise ValueError(f"unknown solver {self.solver!r}; expected one of {SOLVERS}")
         if not (np.isscalar(self.tol) and self.tol > 0):
@@ -201,25 +168,26 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
     def _set_statistics(self, X: np.ndarray, y) -> np.ndarray:
         """Everything fit() derives from (X, y) before solving: classes, views, centring and
         scaling, output codes. Returns the class index of every sample."""
-        check_classification_targets(y)
+        if not (y.ndim == 1 and y.dtype.kind in "biu"):  # integer labels need no check
+            check_classification_targets(y)
         self.classes_, y_idx = np.unique(y, return_inverse=True)
         if self.classes_.size < 2:
             raise ValueError(f"MMRClassifier needs at least 2 classes; got 1 class "
                              f"({self.classes_[0]!r})")
-        self.view_indices_ = _view_indices(self.views, X.shape[1])
+        self.view_indices_ = view_indices(self.views, X.shape[1])
         self.kernels_ = self._kernels(len(self.view_indices_))
         self.view_means_ = [X[:, idx].mean(axis=0) for idx in self.view_indices_]
         scales = []
         for idx, mean in zip(self.view_indices_, self.view_means_, strict=True):
             s = 1.0
-            if self.normalize == "scale":
+            if self.normalize in ("scale", "lift"):
                 Z = X[:, idx] - mean
                 s = float(np.sqrt(np.einsum("ij,ij->", Z, Z) / Z.shape[0]))
                 s = s if s > 1e-12 else 1.0
             scales.append(s)
         self.view_scales_ = np.asarray(scales)
         freq = np.bincount(y_idx, minlength=self.classes_.size) / y_idx.size
-        self.output_codes_ = _output_codes(self.classes_.size, freq)
+        self.output_codes_ = output_codes(self.classes_.size, freq)
         return y_idx
 
     def _prepare(self, X: np.ndarray) -> tuple[np.ndarray | None, list[np.ndarray]]:
@@ -231,9 +199,11 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
                                       self.view_scales_, strict=True):
             Z = X[:, idx] - mean
             if self.normalize == "sphere":
-                Z = _normalise_rows(Z)
+                Z = normalise_rows(Z)
             elif self.normalize == "scale":
                 Z = Z / s
+            elif self.normalize == "lift":
+                Z = lift_rows(Z / s, float(self.lift))
             (gauss if name == "gaussian" else other).append(Z)
         G = None
         if gauss:
@@ -254,7 +224,7 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
             np.exp(K, out=K)
         names = [k for k in self.kernels_ if k != "gaussian"]
         for name, a, b in zip(names, oa, ob, strict=True):
-            F = _dot_kernel(name, a, b, int(self.degree), float(self.coef0),
+            F = dot_kernel(name, a, b, int(self.degree), float(self.coef0),
                             self.normalize == "sphere")
             K = F if K is None else np.multiply(K, F, out=K)
         return K
@@ -289,15 +259,15 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
                 np.minimum(K, 0.0, out=K)
                 np.exp(K, out=K)
             for name, v in zip(names, other, strict=True):
-                F = _dot_kernel(name, v[r], v[c], int(self.degree), float(self.coef0),
+                F = dot_kernel(name, v[r], v[c], int(self.degree), float(self.coef0),
                                 self.normalize == "sphere")
                 K = F if K is None else np.multiply(K, F, out=K)
             return K
 
         if rows is not None:
             return block(rows, slice(None)) * KY[y_idx[rows]][:, y_idx]
-        P = np.empty((n + 1, n + 1) if pad else (n, n))
         class_starts = np.flatnonzero(np.diff(y_idx)) + 1
+        P = np.empty((n + 1, n + 1) if pad else (n, n))
         starts = np.union1d(np.arange(0, n, _BLOCK), class_starts)
         for i0, i1 in zip(starts, np.append(starts[1:], n), strict=True):
             up = P[i0:i1, i0:n]

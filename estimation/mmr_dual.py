@@ -18,6 +18,11 @@ from sklearn import config_context
 from sklearn.exceptions import ConvergenceWarning
 from sklearn.svm import SVC
 
+try:  # libsvm's binding itself: skips SVC.fit's input checks, a fixed cost on small data
+    from sklearn.svm import _libsvm
+except ImportError:  # pragma: no cover - private module moved: go through SVC
+    _libsvm = None
+
 DEFAULT_MAX_ITER = 10_000  # L-BFGS-B / Newton iterations, coordinate sweeps (max_iter=None)
 
 
@@ -256,18 +261,11 @@ def solve_dual_smo(P: np.ndarray, C: float, tol: float,
     y[n] = -1.0
     weight = np.ones(n + 1)
     weight[n] = (2.0 * C * n + 1.0) / (2.0 * C)  # dummy's box: 2Cn + 1
-    svm = SVC(kernel="precomputed", C=2.0 * C, tol=2.0 * tol, shrinking=True,
-              max_iter=-1 if max_iter is None else int(max_iter))
-    # P and the parameters are checked already: skip SVC's own checks (a fixed cost that
-    # dominates on small data).
-    with warnings.catch_warnings(), config_context(skip_parameter_validation=True,
-                                                   assume_finite=True):
-        warnings.simplefilter("ignore", ConvergenceWarning)  # judged below, on alpha
-        svm.fit(P, y, sample_weight=weight)
+    support, dual_coef, n_iter = _libsvm_fit(np.ascontiguousarray(P, dtype=np.float64), y,
+                                             weight, C, tol, max_iter)
     alpha = np.zeros(n + 1)
-    alpha[svm.support_] = np.abs(svm.dual_coef_[0]) / 2.0
+    alpha[support] = np.abs(dual_coef) / 2.0
     alpha = np.clip(alpha[:n], 0.0, C)
-    n_iter = max(int(np.sum(svm.n_iter_)), 1)
     violation = _kkt_violation(alpha, P[:n, :n] @ alpha - 1.0, C)
     budget = DEFAULT_MAX_ITER if max_iter is None else int(max_iter) - n_iter
     if violation > tol and budget > 0:
@@ -275,6 +273,28 @@ def solve_dual_smo(P: np.ndarray, C: float, tol: float,
         alpha, steps, violation = solve_dual_newton(Q, C, tol, budget, alpha0=alpha)
         n_iter += steps
     return alpha, n_iter, violation
+
+
+def _libsvm_fit(P: np.ndarray, y: np.ndarray, weight: np.ndarray, C: float, tol: float,
+                max_iter: int | None) -> tuple[np.ndarray, np.ndarray, int]:
+    """libsvm's C-SVC on the precomputed kernel P with labels y (+-1) and sample weights:
+    (support indices, their |dual coefficients|, iterations). Convergence is judged by
+    the caller, on the dual variables."""
+    limit = -1 if max_iter is None else int(max_iter)
+    if _libsvm is not None:
+        _libsvm.set_verbosity_wrap(0)
+        support, _, _, dual_coef, _, _, _, _, n_iter = _libsvm.fit(
+            P, (y > 0).astype(np.float64), svm_type=0, sample_weight=weight,
+            class_weight=np.empty(0), kernel="precomputed", C=2.0 * C, nu=0.5,
+            probability=0, degree=3, shrinking=1, tol=2.0 * tol, cache_size=200.0,
+            coef0=0.0, gamma=0.0, epsilon=0.1, max_iter=limit, random_seed=0)
+        return np.asarray(support), np.abs(dual_coef[0]), max(int(np.sum(n_iter)), 1)
+    svm = SVC(kernel="precomputed", C=2.0 * C, tol=2.0 * tol, shrinking=True, max_iter=limit)
+    with warnings.catch_warnings(), config_context(skip_parameter_validation=True,
+                                                   assume_finite=True):
+        warnings.simplefilter("ignore", ConvergenceWarning)
+        svm.fit(P, y, sample_weight=weight)
+    return svm.support_, np.abs(svm.dual_coef_[0]), max(int(np.sum(svm.n_iter_)), 1)
 
 
 def off_diagonal_mass(R: np.ndarray, rows: np.ndarray) -> float:
