@@ -68,6 +68,17 @@ def test_solvers_reach_the_same_optimum(sigma):
                                    atol=1e-4)
 
 
+def test_smo_through_libsvm_directly_matches_svc(monkeypatch):
+    import estimation.mmr_dual as dual
+
+    X, y = make_blobs(n_samples=150, centers=4, cluster_std=2.5, random_state=5)
+    direct = MMRClassifier(C=2.0, solver="smo").fit(X, y)
+    monkeypatch.setattr(dual, "_libsvm", None)  # the SVC(kernel="precomputed") fallback
+    through_svc = MMRClassifier(C=2.0, solver="smo").fit(X, y)
+    np.testing.assert_array_equal(direct.alpha_, through_svc.alpha_)
+    assert direct.n_iter_ == through_svc.n_iter_
+
+
 def test_newton_solver_is_exact_on_clustered_data():
     # Near-duplicate samples (like repeated haptic measurements of one state) make the dual
     # matrix almost singular; L-BFGS-B stalls there, the default solver must not.
@@ -146,6 +157,7 @@ def test_scale_keeps_the_row_norms_that_sphere_discards():
     Xtr, Xte, ytr, yte = train_test_split(X, y, test_size=0.5, random_state=0, stratify=y)
     assert MMRClassifier(normalize="scale").fit(Xtr, ytr).score(Xte, yte) >= 0.97
     assert MMRClassifier(normalize="none").fit(Xtr, ytr).score(Xte, yte) >= 0.97
+    assert MMRClassifier(normalize="lift").fit(Xtr, ytr).score(Xte, yte) >= 0.97
     assert MMRClassifier(normalize="sphere").fit(Xtr, ytr).score(Xte, yte) <= 0.7
 
 
@@ -163,6 +175,23 @@ def test_view_scales_are_rms_norms_and_sigma_is_relative_to_them():
     b = MMRClassifier(sigma=20.0, **exact).fit(10.0 * X, y)
     np.testing.assert_allclose(b.decision_function(10.0 * X), a.decision_function(X),
                                atol=1e-6)
+
+
+def test_lift_puts_scaled_rows_with_the_lift_coordinate_on_the_unit_sphere():
+    X, y = make_blobs(n_samples=90, centers=3, n_features=3, random_state=4)
+    clf = MMRClassifier(lift=0.7).fit(X, y)
+    assert clf.normalize == "lift"  # the default
+    G, _ = clf._prepare(X)
+    Zc = X - X.mean(axis=0)
+    rms = np.sqrt(np.mean(np.sum(Zc**2, axis=1)))
+    assert clf.view_scales_[0] == pytest.approx(rms)
+    Z = Zc / rms
+    norm = np.sqrt(np.sum(Z**2, axis=1) + 0.7**2)
+    np.testing.assert_allclose(G, np.column_stack([Z, np.full(90, 0.7)]) / norm[:, None])
+    # the norm of a row still counts (unlike "sphere"), less so the larger the lift
+    mean = clf.view_means_[0]
+    moved = mean + 2.0 * (X - mean)
+    assert not np.allclose(clf.decision_function(moved), clf.decision_function(X))
 
 
 def test_sphere_normalisation_ignores_the_norm_of_each_row():
@@ -251,6 +280,11 @@ def test_classifies_synthetic_haptic_logs():
     ({"solver": "sgd"}, "unknown solver"),
     ({"normalize": "l2"}, "normalize must be one of"),
     ({"normalize": None}, "normalize must be one of"),
+    ({"lift": 0.0}, "lift must be a positive finite number"),
+    ({"lift": -1.0}, "lift must be a positive finite number"),
+    ({"lift": np.inf}, "lift must be a positive finite number"),
+    ({"lift": "high"}, "lift must be a positive finite number"),
+    ({"lift": None}, "lift must be a positive finite number"),
     ({"tol": 0.0}, "tol must be positive"),
     ({"max_iter": 0}, "max_iter must be"),
     ({"max_iter": 2.5}, "max_iter must be"),
@@ -275,6 +309,8 @@ REBUILD_CASES = [
     {},
     {"normalize": "sphere", "solver": "newton", "tol": 1e-6},
     {"normalize": "none", "sigma": 3.0, "C": 10.0},
+    {"normalize": "lift", "lift": 2.0, "solver": "mprgp"},
+    {"normalize": "scale", "sigma": 1.0},
     {"kernel": ["gaussian", "linear"], "views": [slice(0, 3), [3, 4, 5]]},
     {"kernel": "polynomial", "degree": 3, "views": [np.array([0, 2, 4]), slice(1, 6, 2)]},
 ]
