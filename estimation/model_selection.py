@@ -23,9 +23,12 @@ def make_classifier(arms=("left", "right")):
     chosen by :func:`fit_classifier` from :data:`PARAM_GRID`; sigma 1, C 1 only start it.
 
     Each view's rows are projected onto the unit sphere (``normalize="sphere"``, not the
-    MMR's general default ``"scale"``): on the 10-book robot-mode database of the physical
-    play session in benchmarks/results/play_tasks_s10_r60_k2, nested CV gave slide 0.975 /
-    poke 0.35 / press 0.475 with ``"sphere"`` and 0.925 / 0.45 / 0.525 with ``"scale"``."""
+    MMR's general default ``"lift"``). benchmarks/haptic_normalisation.py scores the three
+    options on the committed physical databases by this nested CV: the book (play_tasks, 10
+    books) slide 0.975 / poke 0.35 / press 0.475 with ``"sphere"``, 0.975 / 0.425 / 0.55 with
+    ``"lift"``, 0.925 / 0.45 / 0.525 with ``"scale"``; the same dominant action and accuracy
+    with sphere and lift on all three databases, the weak actions within 1-3 of 40 samples.
+    ``"sphere"`` is kept so that the committed sessions and the demo stay comparable."""
     from estimation.features import HapticFeatures, ViewSpec
     from estimation.mmr import MMRClassifier
 
