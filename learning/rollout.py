@@ -53,6 +53,9 @@ class RolloutRecord:
     exploration: list[str] = dc.field(default_factory=list)  # an active agent's bored path
     composite: str | None = None  # a composite clip the active agent made in this roll-out
     holding: bool | None = None  # the grasp gate's weighing (tasks that require a grasp)
+    # The experimenter's state when the final sensing ran: measured_state, except after an
+    # active agent's exploration path (which moved the object on); None in older records.
+    sensed_state: str | None = None
     logs: dict = dc.field(default_factory=dict, repr=False)  # "sensing"/"complex" -> log
 
     def meta(self) -> dict:
@@ -116,7 +119,7 @@ def rollout(index: int, ecm: ECM, trained: dict[str, TrainedSensing],
 
         def perceive(sensing: str, final: bool = True) -> str:
             if final:
-                rec.sensing = sensing
+                rec.sensing, rec.sensed_state = sensing, robot.true_state()
             say("sensing", {"sensing": sensing})
             r = run(sensing)
             if final:

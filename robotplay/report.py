@@ -52,7 +52,8 @@ def build_summary(task, cfg, store, session_seconds: float | None = None) -> dic
                      # set when the database was copied from another session (--database-from)
                      "taken_from": store.get_meta("database_from")},
         "rollout_classification_accuracy": (
-            float(np.mean([r.predicted_state == r.measured_state for r in perceived]))
+            float(np.mean([r.predicted_state == (r.sensed_state or r.measured_state)
+                           for r in perceived]))
             if perceived else None),
         "unhealthy_rollouts": sum(1 for r in rolls if not r.healthy),
         "unhealthy_reasons": failures,

@@ -283,9 +283,16 @@ def test_active_agent_explores_learns_and_resumes_exactly(tmp_path):
     assert learned_mapping(out.ecm)["binding"] == "nothing"
     explored = [r for r in rolls if r.exploration]
     assert explored  # bored at a learned state: an exploration path ran
+    moves = TASK.to_dict()["fake"]["transitions"]
     for r in explored:  # each step of the path was sensed again
         skills = [s["skill"] for s in r.steps]
         assert skills.count(r.sensing) >= len(r.exploration) + 1
+        state = r.measured_state  # the final sensing saw the state the path led to
+        for skill in r.exploration:
+            state = moves.get(skill, {}).get(state, state)
+        assert r.sensed_state == state
+    assert all(r.sensed_state == r.measured_state for r in rolls if not r.exploration)
+    assert any(r.sensed_state != r.measured_state for r in explored)
     model = ref.get_meta("active_agent")["environment_model"]
     assert model and ref.get_meta("active_agent")["ecm"] == out.ecm.to_dict()
     cut = ExperimentStore.create(tmp_path / "cut", config.to_dict(), TASK.to_dict())
