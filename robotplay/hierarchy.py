@@ -117,8 +117,8 @@ def run_hierarchy(args) -> dict:
         ns = _session_args(args, task, d)
         task, cfg, factory, store = open_session(ns, d)
         if _finished(cfg, store, d):  # reused as it is: no new report, no re-recording
-            with store:
-                print(f"== {task.name}: finished, reused from {d}", flush=True)
+            store.close()
+            print(f"== {task.name}: finished, reused from {d}", flush=True)
             doc["tasks"][task.name] = task_entry(task, json.loads(
                 (d / "summary.json").read_text()))
             continue
