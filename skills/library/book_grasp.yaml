@@ -41,7 +41,7 @@ produces_grasp: true
 phases:
 # ---- brace: the left fingertips (flat hand) against the far edge -------------------------------
 - name: approach
-  duration: 1.2
+  duration: 0.8
   arms:
     left: {xyz: [0.20, 0.0, 0.08], hand: flat, stiffness: [60, 60, 60, 1500, 1500, 1500]}
     right: {xyz: [-0.20, 0.0, 0.06], hand_deg: [0, 0, 0, 60, 60, 0, 0],
@@ -209,7 +209,7 @@ phases:
   arms:
     left: {frame: start_object, xyz: [0.04, 0.04, 0.10]}
 - name: park_left
-  duration: 0.8
+  duration: 0.5
   arms:
     left: {xyz: [0.08, 0.28, 0.22]}
 - name: up_open
@@ -218,7 +218,7 @@ phases:
     right: {frame: start_object, xyz: [0, 0, 0.23], hand: open}
 # Find the top of the standing book: the (open) thumb comes down on it from above.
 - name: over_spine
-  duration: 1.0
+  duration: 0.7
   arms:
     right: {frame: start_object, xyz: [0.109, 0, 0]}
 - name: touch_spine

@@ -6,7 +6,7 @@ probe_arms: [right]
 description: press the cover's centre with a fingertip
 phases:
 - name: approach
-  duration: 2.0
+  duration: 1.2
   arms:
     left: {xyz: [0.05, 0.25, 0.16], hand: closed, stiffness: [60, 60, 60, 1500, 1500, 1500]}
     right: {xyz: [-0.0381, 0.0, 0.08], hand: point, stiffness: [60, 60, 60, 1500, 1500, 1500]}
@@ -22,6 +22,6 @@ phases:
     right: {frame: start, xyz: [0.0, 0.0, 0.0], stiffness: [60, 60, 60, 1500, 1500, 0],
             wrench: [0, 0, 0, 0, 0, -3.0]}
 - name: retreat
-  duration: 1.0
+  duration: 0.6
   arms:
     right: {xyz: [-0.0381, 0.0, 0.08], stiffness: [60, 60, 60, 1500, 1500, 1500]}

@@ -13,13 +13,13 @@ kind: sensing
 description: squeeze the object's top edges between both thumbs; contact distance
 phases:
 - name: approach
-  duration: 2.0
+  duration: 1.2
   arms:
     left: {xyz: [-0.0381, 0.17, 0.08], hand: point, stiffness: [60, 60, 60, 1500, 1500, 1500]}
     right: {xyz: [-0.0381, -0.17, 0.08], hand: point,
             stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - name: lower
-  duration: 0.6
+  duration: 0.4
   arms:
     left: {xyz: [-0.0381, 0.17, 0.02]}
     right: {xyz: [-0.0381, -0.17, 0.02]}
@@ -34,12 +34,12 @@ phases:
     right: {frame: start, xyz: [0, 0.15, 0], stiffness: [60, 60, 60, 1500, 300, 1500]}
   guard: {arm: right, axis: 1, below: -0.7}
 - name: up  # the tip centre 7 cm higher: above any top (the guard left it 2 cm up)
-  duration: 0.6
+  duration: 0.4
   arms:
     left: {frame: start, xyz: [0, 0.002, 0.07], stiffness: [60, 60, 60, 1500, 1500, 1500]}
     right: {frame: start, xyz: [0, -0.002, 0.07], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - name: over  # tip centre 8 mm inside the side it touched (12 mm radius + 8 mm)
-  duration: 0.5
+  duration: 0.3
   arms:
     left: {frame: start, xyz: [0, -0.022, 0]}
     right: {frame: start, xyz: [0, 0.022, 0]}
@@ -54,17 +54,17 @@ phases:
     right: {frame: start, xyz: [0, 0, -0.09], stiffness: [60, 60, 60, 1500, 1500, 300]}
   guard: {arm: right, axis: 2, above: 0.7}
 - name: lift
-  duration: 0.5
+  duration: 0.3
   arms:
     left: {frame: start, xyz: [0, 0, 0.02], stiffness: [60, 60, 60, 1500, 1500, 1500]}
     right: {frame: start, xyz: [0, 0, 0.02], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - name: out
-  duration: 0.6
+  duration: 0.4
   arms:
     left: {frame: start, xyz: [0, 0.04, 0]}
     right: {frame: start, xyz: [0, -0.04, 0]}
 - name: down  # tip centre 4 mm above the top: 12 mm (tip radius) - 4 mm below find_top
-  duration: 0.6
+  duration: 0.4
   arms:
     left: {frame: start, xyz: [0, 0, -0.028]}
     right: {frame: start, xyz: [0, 0, -0.028]}
@@ -87,7 +87,7 @@ phases:
     right: {frame: start, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500],
             wrench: [0, 0, 0, 0, 3.0, 0]}
 - name: release
-  duration: 1.0
+  duration: 0.6
   arms:
     left: {frame: start, xyz: [0, 0.05, 0.06], stiffness: [60, 60, 60, 1500, 1500, 1500]}
     right: {frame: start, xyz: [0, -0.05, 0.06], stiffness: [60, 60, 60, 1500, 1500, 1500]}

@@ -25,14 +25,14 @@ repeat: 3
 phases:
 - name: approach
   # above the +y / -y axis of the object frame, outside any book
-  duration: 1.5
+  duration: 1.0
   reobserve: true
   arms:
     left: {xyz: [0.019, 0.203, 0.06], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [90, -85, -30, -85, -30, 0, 0]}
     right: {xyz: [0.019, -0.203, 0.06], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [90, 0, 0, -85, -30, -85, -30]}
 - name: lower
   # tip centres 14 mm above the table
-  duration: 0.6
+  duration: 0.4
   arms:
     left: {xyz: [0.019, 0.203, 0.014], rpy: [0, 180, 0]}
     right: {xyz: [0.019, -0.203, 0.014], rpy: [0, 180, 0]}
@@ -44,13 +44,13 @@ phases:
     right: {xyz: [0.019, -0.088, 0.014], rpy: [0, 180, 0], stiffness: [60, 60, 60, 400, 400, 1500]}
 - name: twirl
   # arcs of +96.5 deg about the book centre
-  duration: 4.0
+  duration: 3.0
   arms:
     left: {xyz: [-0.0896, 0.0089, 0.014], rpy: [0, 180, 96.5]}
     right: {xyz: [0.0853, 0.0288, 0.014], rpy: [0, 180, 96.5]}
 - name: settle
   # let the book catch up with the springs
-  duration: 0.8
+  duration: 0.6
   arms:
     left: {hold: true}
     right: {hold: true}
@@ -65,7 +65,7 @@ phases:
     left: {xyz: [-0.2038, -0.0041, 0.06], rpy: [0, 180, 96.5], stiffness: [60, 60, 60, 1500, 1500, 1500]}
     right: {xyz: [0.1995, 0.0419, 0.06], rpy: [0, 180, 96.5], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - name: park
-  duration: 1.0
+  duration: 0.6
   arms:
     left: {xyz: [0.05, 0.25, 0.16], hand: open}
     right: {xyz: [0.05, -0.25, 0.16], hand: open}

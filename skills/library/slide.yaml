@@ -13,12 +13,12 @@ probe_arms: [right]
 description: fingertip slides along the robot-facing edge; spine vs overhanging covers
 phases:
 - name: approach
-  duration: 2.0
+  duration: 1.2
   arms:
     left: {xyz: [0.05, 0.06, 0.16], hand: closed, stiffness: [60, 60, 60, 1500, 1500, 1500]}
     right: {xyz: [-0.21, -0.045, 0.06], hand: point, stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - name: pin
-  duration: 1.2
+  duration: 0.8
   arms:
     left: {xyz: [0.05, 0.06, 0.02], stiffness: [60, 60, 60, 1500, 1500, 0],
            wrench: [0, 0, 0, 0, 0, -15]}
@@ -29,11 +29,11 @@ phases:
     right: {xyz: [-0.06, -0.045, 0.016], stiffness: [60, 60, 60, 300, 1500, 1500]}
   guard: {arm: right, axis: 0, below: -0.7}
 - name: back_up
-  duration: 0.8
+  duration: 0.5
   arms:
     right: {frame: start, xyz: [-0.015, 0.0, 0.045], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - name: over_edge
-  duration: 0.6
+  duration: 0.4
   arms:
     right: {frame: start, xyz: [0.027, 0.0, 0.0]}
 - name: find_top
@@ -42,15 +42,15 @@ phases:
     right: {frame: start, xyz: [0.0, 0.0, -0.07], stiffness: [60, 60, 60, 1500, 1500, 300]}
   guard: {arm: right, axis: 2, above: 0.7}
 - name: lift
-  duration: 0.5
+  duration: 0.3
   arms:
     right: {frame: start, xyz: [0.0, 0.0, 0.012], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - name: out
-  duration: 0.6
+  duration: 0.4
   arms:
     right: {frame: start, xyz: [-0.03, 0.0, 0.0]}
 - name: down  # tip centre 6 mm below the top: 12 mm (tip radius) + 6 mm below find_top + lift
-  duration: 0.6
+  duration: 0.4
   arms:
     right: {frame: start, xyz: [0.0, 0.0, -0.030]}
 - name: touch
@@ -68,11 +68,11 @@ phases:
   arms:
     right: {frame: start, xyz: [0.0, -0.07, 0.0], stiffness: [60, 60, 60, 250, 1500, 1500]}
 - name: retreat
-  duration: 0.8
+  duration: 0.5
   arms:
     right: {frame: start, xyz: [-0.05, 0.0, 0.05], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - name: release
-  duration: 1.0
+  duration: 0.6
   arms:
     left: {xyz: [0.05, 0.06, 0.16], stiffness: [60, 60, 60, 1500, 1500, 1500]}
     right: {xyz: [-0.21, -0.045, 0.12]}
