@@ -29,10 +29,16 @@ class CartesianImpedanceController(LeafSystem):
     """τ = Jᵀ(K e − D V + W_ff) − τ_g + N (K_n (q_n − q) − D_n v), clipped to effort limits.
 
     e is the SE(3) pose error of the tool centre point (TCP) in world axes ([rotation vector,
-    position]), V the TCP spatial velocity, N = I − Jᵀ J̄ᵀ the dynamically consistent
-    nullspace projector (J̄ = M⁻¹ Jᵀ Λ), τ_g the
-    gravity torque of arm and hand. Gains are per axis, world-aligned, and can change at any
-    time through the input ports.
+    position]), V = J v the TCP spatial velocity, N = I − Jᵀ J̄ᵀ the dynamically consistent
+    nullspace projector (J̄ = M⁻¹ Jᵀ Λ), τ_g the gravity torque of arm and hand, Λ the
+    task-space inertia (it sets the default damping). Gains are per axis, world-aligned, and
+    can change at any time through the input ports.
+
+    Two rates: the pose, J and V are computed from the arm state at every evaluation (every
+    plant step); the model terms (M, Λ, τ_g, N) from a sample q_k of the arm's positions,
+    a discrete state refreshed at ``dynamics_rate`` Hz (and at initialization), as a real
+    controller's model update runs slower than its servo loop. They change little within a
+    sample period (10 ms at 100 Hz) and cost most of the controller's time.
 
     Input ports:
         estimated_state (14): arm q (rad) and v (rad/s).
@@ -57,6 +63,7 @@ class CartesianImpedanceController(LeafSystem):
         posture,
         nullspace_stiffness: float,
         nullspace_damping: float,
+        dynamics_rate: float = 100.0,
     ):
         super().__init__()
         self._plant = control_plant
@@ -77,6 +84,10 @@ class CartesianImpedanceController(LeafSystem):
         self._reg = 1e-6 * np.eye(6)
         self._eye_n = np.eye(n)
         self._state = self.DeclareVectorInputPort("estimated_state", 2 * n)
+        # q_k: the positions the model terms are computed at (default: the posture).
+        self._q_k = self.DeclareDiscreteState(self._q_nominal.copy())
+        self.DeclarePeriodicDiscreteUpdateEvent(1.0 / float(dynamics_rate), 0.0, self._sample_q)
+        self.DeclareInitializationDiscreteUpdateEvent(self._sample_q)
         self._pose_desired = self.DeclareVectorInputPort("pose_desired", 7)
         self._stiffness = self.DeclareVectorInputPort("stiffness", 6)
         self._damping = self.DeclareVectorInputPort("damping", 6)
@@ -84,9 +95,15 @@ class CartesianImpedanceController(LeafSystem):
         # Everything that depends on the arm's state alone, computed once per state and shared
         # by the three outputs.
         self._kin = self.DeclareCacheEntry(
-            "arm kinematics and dynamics",
+            "arm kinematics",
             ValueProducer(allocate=self._allocate_kinematics, calc=self._calc_kinematics),
             {self._state.ticket()},
+        )
+        # The model terms, computed once per sample q_k.
+        self._dyn = self.DeclareCacheEntry(
+            "arm dynamics at q_k",
+            ValueProducer(allocate=self._allocate_dynamics, calc=self._calc_dynamics),
+            {self.discrete_state_ticket(self._q_k)},
         )
         # Everything that depends on the setpoint inputs alone (they change at the skill
         # driver's rate, not at every plant step).
@@ -98,37 +115,50 @@ class CartesianImpedanceController(LeafSystem):
              self._wrench_ff.ticket()},
         )
         self.DeclareVectorOutputPort(
-            "torque", n, self._calc_torque, {self._kin.ticket(), self._setpoint.ticket()})
+            "torque", n, self._calc_torque,
+            {self._kin.ticket(), self._dyn.ticket(), self._setpoint.ticket()})
         self.DeclareVectorOutputPort("ee_pose", 7, self._calc_pose, {self._kin.ticket()})
         self.DeclareVectorOutputPort("ee_velocity", 6, self._calc_velocity,
                                      {self._kin.ticket()})
 
-    # ---- the state-dependent cache entry ------------------------------------------------
+    # ---- the state-dependent cache entries -----------------------------------------------
+    def _sample_q(self, context, discrete_state) -> None:
+        discrete_state.set_value(self._q_k, self._state.Eval(context)[: self._n])
+
     def _allocate_kinematics(self) -> AbstractValue:
         return AbstractValue.Make(_ArmKinematics(self._plant.CreateDefaultContext()))
 
     def _calc_kinematics(self, context, value: AbstractValue) -> None:
         k: _ArmKinematics = value.get_mutable_value()
-        n, plant, ctx = self._n, self._plant, k.scratch
+        plant, ctx = self._plant, k.scratch
         x = self._state.Eval(context)
         plant.SetPositionsAndVelocities(ctx, x)
-        q, v = x[:n], x[n:]
         X = self._tcp.CalcPoseInWorld(ctx)
         X_34 = X.GetAsMatrix34()
         k.X, k.R, k.p = X, X_34[:, :3], X_34[:, 3]
         J = plant.CalcJacobianSpatialVelocity(
             ctx, JacobianWrtVariable.kV, self._tcp, self._zero3, self._world, self._world)
-        k.J, k.V = J, J @ v
+        k.q, k.v = x[: self._n], x[self._n:]
+        k.J, k.V = J, J @ k.v
+
+    def _allocate_dynamics(self) -> AbstractValue:
+        return AbstractValue.Make(_ArmDynamics(self._plant.CreateDefaultContext()))
+
+    def _calc_dynamics(self, context, value: AbstractValue) -> None:
+        d: _ArmDynamics = value.get_mutable_value()
+        plant, ctx = self._plant, d.scratch
+        plant.SetPositions(ctx, context.get_discrete_state(self._q_k).value())
+        J = plant.CalcJacobianSpatialVelocity(
+            ctx, JacobianWrtVariable.kV, self._tcp, self._zero3, self._world, self._world)
         M = plant.CalcMassMatrix(ctx)
         Minv_JT = _solve(M, J.T)
         Lam = _inv(J @ Minv_JT + self._reg)  # task-space inertia Λ
-        k.Lam_diag = np.maximum(Lam.diagonal(), 0.0)
-        k.tau_g = plant.CalcGravityGeneralizedForces(ctx)
+        d.Lam_diag = np.maximum(Lam.diagonal(), 0.0)
+        d.tau_g = plant.CalcGravityGeneralizedForces(ctx)
         # Dynamically consistent nullspace: the posture torque neither accelerates the TCP
         # nor shows up as a static TCP force.
         J_bar = Minv_JT @ Lam
-        N = self._eye_n - J.T @ J_bar.T
-        k.tau_null = N @ (self._kn * (self._q_nominal - q) - self._dn * v)
+        d.N = self._eye_n - J.T @ J_bar.T
 
     def _calc_setpoint(self, context, value: AbstractValue) -> None:
         X_d = vector_to_pose(self._pose_desired.Eval(context))
@@ -150,36 +180,46 @@ class CartesianImpedanceController(LeafSystem):
 
     def _calc_torque(self, context, output: BasicVector):
         k: _ArmKinematics = self._kin.Eval(context)
+        d: _ArmDynamics = self._dyn.Eval(context)
         sp: _Setpoint = self._setpoint.Eval(context)
         e = np.concatenate([rotation_error(sp.R_d, k.R), sp.p_d - k.p])
         D = sp.D
         if D is None:
-            D = self._two_zeta * np.sqrt(sp.K_pos * k.Lam_diag)
+            D = self._two_zeta * np.sqrt(sp.K_pos * d.Lam_diag)
             D = np.maximum(D, self._D_min)
         W = sp.K * e - D * k.V + sp.W_ff
-        tau = k.J.T @ W - k.tau_g
-        tau += k.tau_null
+        tau = k.J.T @ W - d.tau_g
+        tau += d.N @ (self._kn * (self._q_nominal - k.q) - self._dn * k.v)
         np.maximum(tau, self._neg_limits, out=tau)
         np.minimum(tau, self._limits, out=tau)
         output.SetFromVector(tau)
 
 
 class _ArmKinematics:
-    """The controller's per-state quantities (its cache entry's value).
+    """The controller's per-state quantities (a cache entry's value).
 
     ``scratch`` is a context of the control plant owned by this cache value (so each Context
     of the controller has its own); the rest is derived from the arm state: TCP pose (transform,
-    rotation matrix, position), TCP Jacobian J and spatial velocity V = J v, the non-negative
-    diagonal of the task-space inertia Λ, the gravity torque, and the nullspace posture
-    torque N (K_n (q_n − q) − D_n v).
+    rotation matrix, position), q and v, the TCP Jacobian J and spatial velocity V = J v.
     """
 
-    __slots__ = ("scratch", "X", "R", "p", "J", "V", "Lam_diag", "tau_g", "tau_null")
+    __slots__ = ("scratch", "X", "R", "p", "q", "v", "J", "V")
 
     def __init__(self, scratch):
         self.scratch = scratch
-        self.X = self.R = self.p = self.J = self.V = None
-        self.Lam_diag = self.tau_g = self.tau_null = None
+        self.X = self.R = self.p = self.q = self.v = self.J = self.V = None
+
+
+class _ArmDynamics:
+    """The model terms at the sample q_k (a cache entry's value; its own ``scratch``): the
+    non-negative diagonal of the task-space inertia Λ, the gravity torque and the nullspace
+    projector N."""
+
+    __slots__ = ("scratch", "Lam_diag", "tau_g", "N")
+
+    def __init__(self, scratch):
+        self.scratch = scratch
+        self.Lam_diag = self.tau_g = self.N = None
 
 
 class _Setpoint:

@@ -35,6 +35,8 @@ class ArmGains:
     damping_ratio: float = 1.0
     nullspace_stiffness: float = 10.0
     nullspace_damping: float = 6.0
+    # Rate (Hz) of the controller's model update (M, Λ, gravity, nullspace projector).
+    dynamics_rate: float = 100.0
     posture: list[float] = dc.field(
         default_factory=lambda: [-0.4347, -0.5674, 0.0, 1.7673, 0.0, -0.8068, -0.4347]
     )
@@ -134,6 +136,9 @@ def validate_scenario(s: Scenario) -> Scenario:
         _fail("arm_gains.damping_ratio", g.damping_ratio, "must be in [0, 5]")
     if g.nullspace_stiffness < 0 or g.nullspace_damping < 0:
         _fail("arm_gains.nullspace_stiffness", g.nullspace_stiffness, "gains must be >= 0")
+    if not (1.0 <= g.dynamics_rate <= 1.0 / pc.time_step):
+        _fail("arm_gains.dynamics_rate", g.dynamics_rate,
+              f"must be in [1, {1.0 / pc.time_step:g}] Hz")
     if s.hand_gains.stiffness <= 0 or s.hand_gains.damping < 0:
         _fail("hand_gains", s.hand_gains, "stiffness must be > 0 and damping >= 0")
     if not (0.0 <= s.tcp_offset <= 0.3):

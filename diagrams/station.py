@@ -15,8 +15,8 @@ Exported ports, for each arm ``a`` in ``scenario.arms`` (``left``/``right``):
 ``a_arm.ee_pose``       out 7   measured TCP pose
 ``a_arm.ee_velocity``   out 6   TCP spatial velocity [ω, v]
 ``a_arm.wrench``        out 6   wrist F/T [torque N·m, force N] in the sensor frame
-``a_hand.position_desired`` in 7  actuated hand joints (rad)
-``a_hand.stiffness``    in 7    optional hand joint stiffness (N·m/rad)
+``a_hand.position_desired`` in 7  actuated hand joints (rad); the plant's own joint PD
+                              (``scenario.hand_gains``, effort-limited) tracks them
 ``a_hand.state``        out     the hand instance's plant state [q, v]
 ====================  ======  =====================================================
 
@@ -37,31 +37,33 @@ from pydrake.multibody.parsing import (
     ProcessModelDirectives,
 )
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant
-from pydrake.multibody.tree import JointIndex, ModelInstanceIndex
+from pydrake.multibody.tree import (
+    JointActuatorIndex,
+    JointIndex,
+    ModelInstanceIndex,
+    PdControllerGains,
+)
 from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.primitives import MatrixGain
 
 import models
 from diagrams.cartesian_impedance import CartesianImpedanceController
 from diagrams.control_plant import make_arm_control_plant
-from diagrams.hand_impedance import HandImpedanceController
 from diagrams.haptic_logger import HapticLogger
 from diagrams.object_camera import ObjectCamera
 from diagrams.scenario import Scenario, arm_posture, validate_scenario
 from diagrams.wrist_sensor import WristWrenchSensor
 
 
-def _hand_actuated_indices(plant: MultibodyPlant, hand: ModelInstanceIndex):
-    """Positions/velocities (within the hand's state) of its actuated joints, actuator order."""
-    joints = [plant.get_joint(j) for j in plant.GetJointIndices(hand)]
-    q_starts = sorted(j.position_start() for j in joints if j.num_positions() > 0)
-    v_starts = sorted(j.velocity_start() for j in joints if j.num_velocities() > 0)
-    q_idx, v_idx, limits = [], [], []
-    for a in plant.GetJointActuatorIndices(hand):
-        act = plant.get_joint_actuator(a)
-        q_idx.append(q_starts.index(act.joint().position_start()))
-        v_idx.append(v_starts.index(act.joint().velocity_start()))
-        limits.append(act.effort_limit())
-    return q_idx, v_idx, limits
+def _set_hand_pd_gains(plant: MultibodyPlant, scenario) -> None:
+    """Joint impedance of every hand actuator as the plant's own PD controller: u = −K (q − qd)
+    − D v, clamped to the actuator's effort limit (before Finalize)."""
+    gains = PdControllerGains(p=scenario.hand_gains.stiffness, d=scenario.hand_gains.damping)
+    hands = {plant.GetModelInstanceByName(f"{name}_hand") for name in scenario.arms}
+    for i in range(plant.num_actuators()):  # (per-instance lookups need a finalized plant)
+        actuator = plant.get_mutable_joint_actuator(JointActuatorIndex(i))
+        if actuator.model_instance() in hands:
+            actuator.set_controller_gains(gains)
 
 
 def _find_weld(plant: MultibodyPlant, hand: ModelInstanceIndex) -> JointIndex:
@@ -137,6 +139,7 @@ def make_station(
         object_params = object_params if object_params is not None else BookParams()
         kind = object_kind(object_params)
         kind.add(parser, object_params)
+    _set_hand_pd_gains(plant, scenario)
     plant.Finalize()
     _filter_wrist_self_collisions(plant, scene_graph, scenario.arms)
     ctx = plant.CreateDefaultContext()
@@ -164,7 +167,7 @@ def make_station(
             f"{name}_arm_controller",
             CartesianImpedanceController(
                 control_plant, g.stiffness, g.damping_ratio, posture,
-                g.nullspace_stiffness, g.nullspace_damping,
+                g.nullspace_stiffness, g.nullspace_damping, g.dynamics_rate,
             ),
         )
         builder.Connect(plant.get_state_output_port(arm), ctrl.GetInputPort("estimated_state"))
@@ -176,18 +179,14 @@ def make_station(
         builder.ExportOutput(ctrl.GetOutputPort("ee_pose"), f"{name}_arm.ee_pose")
         builder.ExportOutput(ctrl.GetOutputPort("ee_velocity"), f"{name}_arm.ee_velocity")
 
-        q_idx, v_idx, limits = _hand_actuated_indices(plant, hand)
-        hctrl = builder.AddNamedSystem(
-            f"{name}_hand_controller",
-            HandImpedanceController(
-                plant.num_positions(hand), plant.num_velocities(hand), q_idx, v_idx, limits,
-                scenario.hand_gains.stiffness, scenario.hand_gains.damping,
-            ),
+        # Hand joints: the plant's PD (gains set before Finalize) tracks [qd, vd = 0].
+        n_act = plant.num_actuators(hand)
+        hand_xd = builder.AddNamedSystem(
+            f"{name}_hand_desired_state",
+            MatrixGain(np.vstack([np.eye(n_act), np.zeros((n_act, n_act))])),
         )
-        builder.Connect(plant.get_state_output_port(hand), hctrl.GetInputPort("state"))
-        builder.Connect(hctrl.GetOutputPort("torque"), plant.get_actuation_input_port(hand))
-        builder.ExportInput(hctrl.GetInputPort("position_desired"), f"{name}_hand.position_desired")
-        builder.ExportInput(hctrl.GetInputPort("stiffness"), f"{name}_hand.stiffness")
+        builder.Connect(hand_xd.get_output_port(), plant.get_desired_state_input_port(hand))
+        builder.ExportInput(hand_xd.get_input_port(), f"{name}_hand.position_desired")
         builder.ExportOutput(plant.get_state_output_port(hand), f"{name}_hand.state")
 
         weld = _find_weld(plant, hand)

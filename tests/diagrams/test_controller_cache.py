@@ -1,10 +1,12 @@
-"""The arm controller's state-only cache entry: the outputs share one computation per state,
-ee_pose / ee_velocity do not depend on the setpoint inputs, and the torque equals the control
-law written out directly (bit for bit)."""
+"""The arm controller's cache entries: the outputs share one kinematics computation per state,
+the model terms one per sample q_k (a discrete state refreshed at ``dynamics_rate``), ee_pose /
+ee_velocity do not depend on the setpoint inputs, and the torque equals the control law
+written out directly (bit for bit)."""
 
 import numpy as np
 import pytest
 from pydrake.multibody.tree import JacobianWrtVariable
+from pydrake.systems.analysis import Simulator
 
 from diagrams.pose import pose_vector, rotation_error, vector_to_pose
 from diagrams.station import make_station
@@ -27,12 +29,18 @@ def ctrl(station):
     return c, ctx
 
 
-def reference_torque(c, x, pose_d, K=None, D=None, W_ff=None):
-    """The control law of CartesianImpedanceController's docstring, from scratch."""
+def reference_torque(c, x, pose_d, K=None, D=None, W_ff=None, q_k=None):
+    """The control law of CartesianImpedanceController's docstring, from scratch; the model
+    terms (M, Λ, gravity, nullspace) at ``q_k`` (default: the state's own positions)."""
     plant, n = c._plant, c._n
     ctx = plant.CreateDefaultContext()
     plant.SetPositionsAndVelocities(ctx, x)
     q, v = x[:n], x[n:]
+    q_k = q if q_k is None else q_k
+    kctx = plant.CreateDefaultContext()
+    plant.SetPositions(kctx, q_k)
+    J_k = plant.CalcJacobianSpatialVelocity(kctx, JacobianWrtVariable.kV, plant.GetFrameByName(
+        "tcp"), np.zeros(3), plant.world_frame(), plant.world_frame())
     tcp, world = plant.GetFrameByName("tcp"), plant.world_frame()
     X = tcp.CalcPoseInWorld(ctx)
     X_d = vector_to_pose(pose_d)
@@ -41,15 +49,15 @@ def reference_torque(c, x, pose_d, K=None, D=None, W_ff=None):
     e = np.concatenate([rotation_error(X_d.rotation().matrix(), X.rotation().matrix()),
                         X_d.translation() - X.translation()])
     K = c._K0 if K is None else K
-    M = plant.CalcMassMatrix(ctx)
-    Minv_JT = np.linalg.solve(M, J.T)
-    Lam = np.linalg.inv(J @ Minv_JT + 1e-6 * np.eye(6))
+    M = plant.CalcMassMatrix(kctx)
+    Minv_JT = np.linalg.solve(M, J_k.T)
+    Lam = np.linalg.inv(J_k @ Minv_JT + 1e-6 * np.eye(6))
     if D is None:
         D = c._two_zeta * np.sqrt(np.maximum(K, 0.0) * np.maximum(np.diag(Lam), 0.0))
         D = np.maximum(D, c._D_min)
     W = K * e - D * (J @ v) + (np.zeros(6) if W_ff is None else W_ff)
-    tau = J.T @ W - plant.CalcGravityGeneralizedForces(ctx)
-    N = np.eye(n) - J.T @ (Minv_JT @ Lam).T
+    tau = J.T @ W - plant.CalcGravityGeneralizedForces(kctx)
+    N = np.eye(n) - J_k.T @ (Minv_JT @ Lam).T
     tau += N @ (c._kn * (c._q_nominal - q) - c._dn * v)
     return np.clip(tau, -c._limits, c._limits), pose_d, J @ v
 
@@ -90,8 +98,10 @@ def test_outputs_share_one_state_computation(ctrl):
         for name in ("torque", "ee_pose", "ee_velocity", "torque"):
             k.GetOutputPort(name).Eval(kctx)
         assert len(calls) == step + 1
+    # the model terms stay at the sample q_k (the default: the posture) until it is refreshed
     np.testing.assert_array_equal(k.GetOutputPort("torque").Eval(kctx), reference_torque(
-        c, x, c.GetInputPort("pose_desired").Eval(ctx))[0])
+        c, x, c.GetInputPort("pose_desired").Eval(ctx), q_k=c._q_nominal)[0])
+    assert not np.array_equal(x[:7], c._q_nominal)
 
 
 def test_pose_outputs_ignore_the_setpoint_inputs(ctrl):
@@ -123,3 +133,25 @@ def test_each_context_has_its_own_scratch(ctrl):
         c, x, c.GetInputPort("pose_desired").Eval(ctx))[0])
     assert not np.array_equal(tau, tau_other)
     np.testing.assert_array_equal(pose, c.GetOutputPort("ee_pose").Eval(ctx))
+
+
+def test_model_terms_follow_the_sample_of_q(ctrl):
+    """The periodic update samples q into q_k; the torque then uses the model at the new q."""
+    c, ctx = ctrl
+    x = c.GetInputPort("estimated_state").Eval(ctx).copy()
+    x[:7] += 0.05
+    c.GetInputPort("estimated_state").FixValue(ctx, x)
+    pose_d = c.GetInputPort("pose_desired").Eval(ctx)
+    stale = c.GetOutputPort("torque").Eval(ctx).copy()
+    np.testing.assert_array_equal(stale, reference_torque(c, x, pose_d, q_k=c._q_nominal)[0])
+    sim = Simulator(c, ctx)
+    sim.Initialize()  # the initialization event samples q
+    np.testing.assert_array_equal(ctx.get_discrete_state(0).value(), x[:7])
+    fresh = c.GetOutputPort("torque").Eval(ctx)
+    np.testing.assert_array_equal(fresh, reference_torque(c, x, pose_d)[0])
+    assert not np.array_equal(fresh, stale)
+
+
+def test_dynamics_rate_is_the_update_period(station):
+    c = station.GetSubsystemByName("left_arm_controller")
+    assert c.GetUniquePeriodicDiscreteUpdateAttribute().period_sec() == pytest.approx(0.01)

@@ -17,8 +17,8 @@ from diagrams.scenario import Scenario
 
 SUBSYSTEMS = [
     "plant", "scene_graph", "haptic_logger", "object_camera",
-    "left_arm_controller", "right_arm_controller", "left_hand_controller",
-    "right_hand_controller", "left_wrist_sensor", "right_wrist_sensor",
+    "left_arm_controller", "right_arm_controller", "left_hand_desired_state",
+    "right_hand_desired_state", "left_wrist_sensor", "right_wrist_sensor",
 ]
 
 
@@ -35,7 +35,7 @@ def test_subsystems_and_ports(rig):
     for inst in ("left_arm", "right_arm", "left_hand", "right_hand", "table", "book"):
         assert plant.HasModelInstanceNamed(inst), inst
     sizes_in = {"arm.pose_desired": 7, "arm.stiffness": 6, "arm.damping": 6,
-                "arm.wrench_feedforward": 6, "hand.position_desired": 7, "hand.stiffness": 7}
+                "arm.wrench_feedforward": 6, "hand.position_desired": 7}
     sizes_out = {"arm.ee_pose": 7, "arm.ee_velocity": 6, "arm.wrench": 6, "arm.state": 14,
                  "arm.torque_commanded": 7}
     for side in ("left", "right"):
@@ -47,6 +47,9 @@ def test_subsystems_and_ports(rig):
             assert st.GetOutputPort(f"{side}_{part}.{port}").size() == n
         hand = plant.GetModelInstanceByName(f"{side}_hand")
         assert plant.num_actuated_dofs(hand) == 7
+        # the hand's joint impedance is the plant's own PD, tracking the exported targets
+        for a in plant.GetJointActuatorIndices(hand):
+            assert plant.get_joint_actuator(a).has_controller()
         n_hand = plant.num_positions(hand) + plant.num_velocities(hand)
         assert st.GetOutputPort(f"{side}_hand.state").size() == n_hand
         assert plant.num_actuated_dofs(plant.GetModelInstanceByName(f"{side}_arm")) == 7
