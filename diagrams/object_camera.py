@@ -24,15 +24,23 @@ class ObjectCamera(LeafSystem):
     Output ports:
         visible_pose (4): [x, y, z (m) of the object's frame origin, yaw mod π (rad) in
             [−π/2, π/2)].
+        visible_size (3): the outline's extent along the body's x, y, z (m), as the camera
+            measures it on the object lying flat (constant).
     """
 
-    def __init__(self, body_index: int):
+    def __init__(self, body_index: int, size=(0.0, 0.0, 0.0)):
         super().__init__()
         self._body = int(body_index)
+        self._size = np.asarray(size, float)
         self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
         self.DeclareVectorOutputPort("visible_pose", 4, self._calc)
+        self.DeclareVectorOutputPort("visible_size", 3, self._calc_size,
+                                     {self.nothing_ticket()})
 
     def _calc(self, context, output: BasicVector):
         X = self.get_input_port(0).Eval(context)[self._body]
         p = X.translation()
         output.SetFromVector([p[0], p[1], p[2], wrap_half_turn(yaw_of(X))])
+
+    def _calc_size(self, context, output: BasicVector):
+        output.SetFromVector(self._size)

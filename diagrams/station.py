@@ -21,10 +21,11 @@ Exported ports, for each arm ``a`` in ``scenario.arms`` (``left``/``right``):
 ====================  ======  =====================================================
 
 plus ``object.visible_pose`` (camera: [x, y, z, yaw mod π] of the object's body, e.g. the book
-or the box) when an object is present and ``item.visible_pose`` (the same for the object's item,
-e.g. the box task's bar) when it has one,
-``body_poses`` and ``contact_results`` (for experimenters' ground truth, not for skills), and
-the optional input ``applied_spatial_force`` (external disturbances, e.g. in tests).
+or the box) and ``object.visible_size`` (its outline's extent along the body axes) when an
+object is present, ``item.visible_pose`` (the same for the object's item, e.g. the box task's
+bar) when it has one, ``body_poses`` and ``contact_results`` (for experimenters' ground
+truth, not for skills), and the optional input ``applied_spatial_force`` (external
+disturbances, e.g. in tests).
 """
 
 
@@ -203,10 +204,12 @@ def make_station(
         for role, body in (("object", kind.body), ("item", kind.item)):
             if not body:
                 continue
+            size = kind.size(object_params) if role == "object" else (0.0, 0.0, 0.0)
             cam = builder.AddNamedSystem(
-                f"{role}_camera", ObjectCamera(plant.GetBodyByName(body).index()))
+                f"{role}_camera", ObjectCamera(plant.GetBodyByName(body).index(), size))
             builder.Connect(plant.get_body_poses_output_port(), cam.get_input_port())
-            builder.ExportOutput(cam.get_output_port(), f"{role}.visible_pose")
+            builder.ExportOutput(cam.GetOutputPort("visible_pose"), f"{role}.visible_pose")
+            builder.ExportOutput(cam.GetOutputPort("visible_size"), f"{role}.visible_size")
     builder.ExportInput(plant.get_applied_spatial_force_input_port(), "applied_spatial_force")
     builder.ExportOutput(plant.get_body_poses_output_port(), "body_poses")
     builder.ExportOutput(plant.get_contact_results_output_port(), "contact_results")

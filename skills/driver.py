@@ -35,6 +35,17 @@ def robot_aligned_yaw(yaw: float) -> float:
     return float((yaw + np.pi / 4) % (np.pi / 2) - np.pi / 4)
 
 
+def outline_in_object_frame(size, yaw: float) -> np.ndarray:
+    """The body outline's extents along the skills' object frame: the camera's yaw ``yaw``
+    reduced modulo 90° (:func:`robot_aligned_yaw`) turns the frame by 0 or ±90° from the
+    body's, in which case its x and y extents swap."""
+    size = np.asarray(size, float).copy()
+    turn = (yaw - robot_aligned_yaw(yaw)) % np.pi
+    if abs(turn - np.pi / 2) < np.pi / 4:
+        size[[0, 1]] = size[[1, 0]]
+    return size
+
+
 def _copy_arrays(d: dict | None) -> dict | None:
     return None if d is None else {k: v.copy() for k, v in d.items()}
 
@@ -62,7 +73,8 @@ class DriverMemory:
     of the phase, s), ``cmd`` ({arm: :class:`ArmCommand`}), ``pose_from``/``pose_to`` and
     ``hand_from``/``hand_to`` ({arm: array}: the current phase's interpolation ends),
     ``object`` and ``item`` (the cameras' [x, y, z, yaw] of the object and of its item, the
-    skill's frames ``object`` and ``item``; None until read), ``windows``
+    skill's frames ``object`` and ``item``; None until read), ``object_size`` (the outline's
+    extent along the ``object`` frame's axes), ``windows``
     ([[t_start, t_end or None]] of the logged phases), ``events`` ([(name, t)]), ``done``.
 
     Drake copies abstract state on every update (``Value.Clone``/``SetFrom`` use deepcopy);
@@ -72,7 +84,7 @@ class DriverMemory:
     """
 
     __slots__ = ("program", "phase", "t0", "cmd", "pose_from", "pose_to", "hand_from",
-                 "hand_to", "object", "item", "windows", "events", "done")
+                 "hand_to", "object", "object_size", "item", "windows", "events", "done")
     _ALIASES = {"from": "pose_from", "to": "pose_to"}
 
     def __init__(self, cmd: dict[str, ArmCommand]):
@@ -81,6 +93,7 @@ class DriverMemory:
         self.cmd = cmd
         self.pose_from = self.pose_to = self.hand_from = self.hand_to = None
         self.object: np.ndarray | None = None
+        self.object_size: np.ndarray | None = None
         self.item: np.ndarray | None = None
         self.windows: list[list] = []
         self.events: list[tuple[str, float]] = []
@@ -93,6 +106,7 @@ class DriverMemory:
         m.pose_from, m.pose_to = _copy_arrays(self.pose_from), _copy_arrays(self.pose_to)
         m.hand_from, m.hand_to = _copy_arrays(self.hand_from), _copy_arrays(self.hand_to)
         m.object = None if self.object is None else self.object.copy()
+        m.object_size = None if self.object_size is None else self.object_size.copy()
         m.item = None if self.item is None else self.item.copy()
         m.windows = [list(w) for w in self.windows]
         m.events = list(self.events)  # (str, float) tuples
@@ -112,7 +126,8 @@ class SkillDriver(LeafSystem):
     Input ports, per arm ``a``:
         a_arm.ee_pose (7), a_arm.wrench (6): the station's measurements.
     and ``object_pose`` (4), ``item_pose`` (4): the cameras' [x, y, z, yaw mod π] of the
-    object and of the item a skill carries (zeros where there is none).
+    object and of the item a skill carries (zeros where there is none); ``object_size`` (3):
+    the camera outline's extent along the object body's axes (for ``anchor``).
     Output ports, per arm ``a``:
         a_arm.pose_desired (7), a_arm.stiffness (6), a_arm.wrench_feedforward (6),
         a_hand.position_desired (7, rad).
@@ -130,6 +145,7 @@ class SkillDriver(LeafSystem):
             )
         self._obj = self.DeclareVectorInputPort("object_pose", 4)
         self._item = self.DeclareVectorInputPort("item_pose", 4)
+        self._size = self.DeclareVectorInputPort("object_size", 3)
         self._state = self.DeclareAbstractState(AbstractValue.Make(self.idle_memory()))
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
         deps = {self.abstract_state_ticket(self._state)}
@@ -180,6 +196,9 @@ class SkillDriver(LeafSystem):
             x, y, z, yaw = m.object if target.frame == "object" else m.item
             yaw = robot_aligned_yaw(yaw)
             X_WO = RigidTransform(RotationMatrix.MakeZRotation(yaw), [x, y, z])
+            if target.frame == "object" and any(target.anchor):
+                X_WO = X_WO @ RigidTransform(
+                    0.5 * np.asarray(target.anchor, float) * m.object_size)
             X = X_WO @ RigidTransform(rpy, target.xyz)
         elif target.frame in RELATIVE_FRAMES:
             X0 = vector_to_pose(m.cmd[arm].pose)
@@ -194,6 +213,7 @@ class SkillDriver(LeafSystem):
     def _observe(self, m: DriverMemory, context) -> None:
         m.object = np.array(self._obj.Eval(context))
         m.item = np.array(self._item.Eval(context))
+        m.object_size = outline_in_object_frame(self._size.Eval(context), m.object[3])
 
     def _enter(self, m: DriverMemory, index: int, t: float, context) -> None:
         prog: Program = m.program

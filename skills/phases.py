@@ -8,7 +8,8 @@ object when the skill starts: its centre, and its yaw reduced modulo 90° so tha
 a skill carries, e.g. the box task's cube); ``start`` (the arm's target
 when the phase starts; offsets in world axes); ``start_object`` (the same, offsets along the
 object frame's axes, so a book lying a few degrees off still gets pushed along its own
-edges). Positions are metres, angles degrees.
+edges). A target in the ``object`` frame may be anchored on the camera's outline of the object
+(``anchor``: multiples of its half extents). Positions are metres, angles degrees.
 """
 
 import dataclasses as dc
@@ -37,6 +38,10 @@ class ArmTarget:
     # unchanged in the start frame.
     rpy: list[float] = dc.field(default_factory=list)
     frame: str = "object"
+    # Frame ``object`` only: shift the frame's origin by these multiples of the camera
+    # outline's half extents along the object axes, e.g. [0, 1, 0]: the middle of the edge on
+    # the object frame's +y side; [-1, 0, 1]: the top of the robot-facing edge.
+    anchor: list[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])
     # [rot x3 (N·m/rad), trans x3 (N/m)], world axes; empty: keep the previous phase's.
     stiffness: list[float] = dc.field(default_factory=list)
     # Feed-forward wrench the TCP applies [N·m x3, N x3], world axes.

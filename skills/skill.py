@@ -69,6 +69,10 @@ def validate_skill(s: Skill) -> Skill:
                 bad(where, f"unknown arm '{arm}'")
             if t.frame not in FRAMES:
                 bad(where, f"{arm}: unknown frame '{t.frame}' (one of {list(FRAMES)})")
+            if len(t.anchor) != 3 or any(abs(a) > 1.0 for a in t.anchor):
+                bad(where, f"{arm}: anchor {t.anchor} needs 3 values in [-1, 1]")
+            if any(t.anchor) and t.frame != "object":
+                bad(where, f"{arm}: anchor needs frame 'object', not '{t.frame}'")
             if t.hand and t.hand not in HAND_POSTURES:
                 bad(where, f"{arm}: unknown hand posture '{t.hand}' "
                            f"(one of {sorted(HAND_POSTURES)})")

@@ -49,6 +49,14 @@ class World:
                                 station.GetInputPort(f"{a}_arm.{port}"))
             builder.Connect(driver.GetOutputPort(f"{a}_hand.position_desired"),
                             station.GetInputPort(f"{a}_hand.position_desired"))
+        if station.HasOutputPort("object.visible_size"):
+            builder.Connect(station.GetOutputPort("object.visible_size"),
+                            driver.GetInputPort("object_size"))
+        else:
+            from pydrake.systems.primitives import ConstantVectorSource
+
+            zero = builder.AddSystem(ConstantVectorSource(np.zeros(3)))
+            builder.Connect(zero.get_output_port(), driver.GetInputPort("object_size"))
         self._views = []
         for role in ("object", "item"):
             port = f"{role}.visible_pose"

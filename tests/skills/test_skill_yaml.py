@@ -50,3 +50,19 @@ def test_user_skill_round_trip(tmp_path):
     assert s.phases[0].arms["left"].xyz == [0, 0.2, 0.2]
     assert len(s.program().phases) == 2
     assert s.program().total_duration() == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("target, why", [
+    ({"xyz": [0, 0, 0], "anchor": [0, 2, 0]}, "anchor"),
+    ({"xyz": [0, 0, 0], "anchor": [0, 1]}, "anchor"),
+    ({"xyz": [0, 0, 0], "frame": "start", "anchor": [0, 1, 0]}, "anchor needs frame 'object'"),
+])
+def test_bad_anchor_is_refused_by_name(tmp_path, target, why):
+    import yaml
+
+    doc = {"name": "probe", "kind": "sensing", "phases": [
+        {"name": "p", "duration": 1.0, "arms": {"right": target}}]}
+    f = tmp_path / "probe.yaml"
+    f.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ValueError, match=why):
+        load_skill(f)
