@@ -4,9 +4,9 @@ the robot learning the book grasp: it prints the learned mapping and the success
 says where the summary, figures and recordings are. A killed demo continues where it
 stopped when run again.
 
-The sizes (``DEMO``) come from the measured cost of a roll-out (about 13 s of wall time
-each with 2 in parallel on 2 cores) and of a supervisor-prepared database book (about a
-minute). The learning rate is the one setting that differs from a paper-scale session:
+The sizes (``DEMO``) come from the measured cost of a roll-out (about 11 s of wall time
+each with 2 in parallel on 2 cores) and of a supervisor-prepared database book (about 45 s):
+50 roll-outs leave room for the last 10 to show the learned mapping. The learning rate is the one setting that differs from a paper-scale session:
 state -> preparatory weights start at ``h_init`` = 50 instead of 200, so one success (+1000)
 makes a choice likely (p ~ 0.84) and a failure (-30) makes it much less likely. Lower
 values lock in too fast: with 3 books per state (slide CV accuracy 0.75) and h_init = 20,
@@ -19,7 +19,7 @@ The scripted station motion that used to be the demo is ``robotplay station``.
 import argparse
 import os
 
-DEMO = {"samples_per_state": 6, "rollouts": 40, "batch": 2, "mode": "supervisor"}
+DEMO = {"samples_per_state": 6, "rollouts": 50, "batch": 2, "mode": "supervisor"}
 DEMO_LEARNING = {"h_init": 50.0}
 
 
