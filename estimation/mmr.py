@@ -61,6 +61,8 @@ NORMALIZATIONS = ("lift", "scale", "sphere", "none")
 AUTO_MPRGP_BELOW = 1.8
 _BLOCK = 128  # rows per block of the training Gram matrix
 _SMALL = 512  # solver="auto" looks at the whole dual matrix up to this many samples
+# normalize="lift": the Gaussian Gram is computed in single precision when tol >= this
+SINGLE_PRECISION_TOL = 1e-5
 
 
 
@@ -241,9 +243,20 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         G, other = views
         n = y_idx.shape[0]
         KY = self.output_codes_ @ self.output_codes_.T
-        # The Gaussian factor comes straight out of one product of augmented rows:
-        # [s x, -g |x|^2, 1] . [s z, 1, -g |z|^2] = -g |x - z|^2 with s^2 = 2 g.
-        if G is not None:
+        lifted = G is not None and self.normalize == "lift"
+        if lifted:
+            # Every lifted view is a unit row, so |x|^2 = |z|^2 = (Gaussian views) and
+            # -g |x - z|^2 = 2 g (x.z - views): one product, in single precision unless
+            # tol is tight (libsvm caches Q in single precision anyway; the exponent is
+            # then off by ~1e-7 * 2 g).
+            g = 1.0 / (2.0 * float(self.sigma) ** 2)
+            dtype = np.float32 if float(self.tol) >= SINGLE_PRECISION_TOL else np.float64
+            shift = dtype(2.0 * g * sum(k == "gaussian" for k in self.kernels_))
+            left = (2.0 * g * G).astype(dtype)
+            right = G.astype(dtype)
+        elif G is not None:
+            # The Gaussian factor comes straight out of one product of augmented rows:
+            # [s x, -g |x|^2, 1] . [s z, 1, -g |z|^2] = -g |x - z|^2 with s^2 = 2 g.
             g = 1.0 / (2.0 * float(self.sigma) ** 2)
             hsq = g * np.einsum("ij,ij->i", G, G)
             Gs = np.sqrt(2.0 * g) * G
@@ -256,6 +269,8 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
             K = None
             if G is not None:
                 K = left[r] @ right[c].T
+                if lifted:
+                    K -= shift
                 np.minimum(K, 0.0, out=K)
                 np.exp(K, out=K)
             for name, v in zip(names, other, strict=True):
