@@ -57,8 +57,16 @@ KERNELS = ("linear", "gaussian", "polynomial")
 SOLVERS = ("auto", "smo", "mprgp", "lbfgsb", "newton", "cd")
 NORMALIZATIONS = ("lift", "scale", "sphere", "none")
 # solver="auto": MPRGP when the dual matrix is close to diagonal (RMS off-diagonal row norm
-# below this; it then converges in a few dozen matrix-vector products), SMO otherwise.
+# below a threshold; it then converges in a few dozen matrix-vector products), SMO otherwise.
+# The threshold grows with the sample count n, from 0.8 (n <= 160: MPRGP's per-iteration
+# Python cost is not paid back) to AUTO_MPRGP_BELOW (n >= 560): 0.4 + n / 400 in between,
+# the measured break-even of the two solvers' fit times on the benchmark's problems.
 AUTO_MPRGP_BELOW = 1.8
+
+
+def auto_mprgp_threshold(n: int) -> float:
+    """Off-diagonal mass below which solver="auto" picks MPRGP for n samples."""
+    return min(AUTO_MPRGP_BELOW, max(0.8, 0.4 + n / 400.0))
 _BLOCK = 128  # rows per block of the training Gram matrix
 _SMALL = 512  # solver="auto" looks at the whole dual matrix up to this many samples
 # normalize="lift": the Gaussian Gram is computed in single precision when tol >= this
@@ -232,17 +240,22 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         return K
 
     def _gram(self, views: tuple, y_idx: np.ndarray, rows: np.ndarray | None = None,
-              pad: bool = False, mirror: bool = True) -> np.ndarray:
+              pad: bool = False, mirror: bool = True,
+              signs: np.ndarray | None = None) -> np.ndarray:
         """Dual matrix Q = K_X * K_Y of the training rows (or its ``rows`` only), for
         samples **sorted by class** (``y_idx`` non-decreasing: every row block then lies in
-        one class and its output-kernel factor is one row of K_Y). Built from row blocks of
-        the upper triangle, mirrored unless ``mirror`` is False (then the lower triangle is
-        left unset: for :func:`solve_dual_mprgp`). ``pad``: (n + 1, n + 1) with Q in the
-        top-left block and zeros in the last row and column (the layout of
-        :func:`solve_dual_smo`)."""
+        one class and its output-kernel factor is one row of K_Y). Up to ``_SMALL`` samples
+        in one piece; beyond, built from row blocks of the upper triangle, mirrored unless
+        ``mirror`` is False (then the lower triangle is left unset: for
+        :func:`solve_dual_mprgp`). ``pad``: (n + 2, n + 2) with Q in the top-left block
+        and zeros in the last two rows and columns (the layout of :func:`solve_dual_smo`).
+        ``signs``: one +-1 per class; Q_ij is then multiplied by signs[y_i] signs[y_j] (the
+        labels libsvm sees)."""
         G, other = views
         n = y_idx.shape[0]
         KY = self.output_codes_ @ self.output_codes_.T
+        if signs is not None:
+            KY = KY * np.outer(signs, signs)
         lifted = G is not None and self.normalize == "lift"
         if lifted:
             # Every lifted view is a unit row, so |x|^2 = |z|^2 = (Gaussian views) and
@@ -282,7 +295,18 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         if rows is not None:
             return block(rows, slice(None)) * KY[y_idx[rows]][:, y_idx]
         class_starts = np.flatnonzero(np.diff(y_idx)) + 1
-        P = np.empty((n + 1, n + 1) if pad else (n, n))
+        P = np.empty((n + 2, n + 2) if pad else (n, n))
+        if n <= _SMALL:  # one product for the whole matrix; K_Y one number per class pair
+            K = block(slice(None), slice(None))
+            bounds = np.concatenate([[0], class_starts, [n]])
+            for a0, a1 in zip(bounds[:-1], bounds[1:], strict=True):
+                for b0, b1 in zip(bounds[:-1], bounds[1:], strict=True):
+                    K[a0:a1, b0:b1] *= KY[y_idx[a0], y_idx[b0]]
+            P[:n, :n] = K
+            if pad:
+                P[n:, :] = 0.0
+                P[:, n:] = 0.0
+            return P
         starts = np.union1d(np.arange(0, n, _BLOCK), class_starts)
         for i0, i1 in zip(starts, np.append(starts[1:], n), strict=True):
             up = P[i0:i1, i0:n]
@@ -290,8 +314,8 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
             if mirror:
                 P[i1:n, i0:i1] = up[:, i1 - i0:].T
         if pad:
-            P[n, :] = 0.0
-            P[:, n] = 0.0
+            P[n:, :] = 0.0
+            P[:, n:] = 0.0
         return P
 
     def _set_dual(self, views: tuple, y_idx: np.ndarray, alpha: np.ndarray) -> None:
@@ -323,21 +347,29 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         C, tol = float(self.C), float(self.tol)
         max_iter = DEFAULT_MAX_ITER if self.max_iter is None else int(self.max_iter)
         solver, P = self.solver, None
+        # libsvm's labels (see solve_dual_smo): for two classes their output signs, so that
+        # the matrix it sees is the input kernel itself.
+        signs = np.array([1.0, -1.0]) if self.classes_.size == 2 else None
+        labels = None if signs is None else signs[ys]
         if solver == "auto":  # judged on up to 64 evenly spaced rows of Q
             if n <= _SMALL:  # the whole matrix costs next to nothing: build it once
-                P = self._gram(sorted_views, ys, pad=True)
+                P = self._gram(sorted_views, ys, pad=True, signs=signs)
                 rows = np.arange(n)
-                mass = off_diagonal_mass(P[:n, :n], rows)
+                mass = off_diagonal_mass(P[:n, :n], rows)  # the signs do not change it
             else:
                 rows = np.unique(np.linspace(0, n - 1, 64).astype(int))
                 mass = off_diagonal_mass(self._gram(sorted_views, ys, rows=rows), rows)
-            solver = "mprgp" if mass < AUTO_MPRGP_BELOW else "smo"
+            solver = "mprgp" if mass < auto_mprgp_threshold(n) else "smo"
         if solver == "smo":
-            P = self._gram(sorted_views, ys, pad=True) if P is None else P
-            a, n_iter, violation = solve_dual_smo(P, C, tol, self.max_iter)
+            P = self._gram(sorted_views, ys, pad=True, signs=signs) if P is None else P
+            a, n_iter, violation = solve_dual_smo(P, C, tol, self.max_iter, labels)
         elif solver == "mprgp":
-            Q = self._gram(sorted_views, ys, mirror=False) if P is None \
-                else np.ascontiguousarray(P[:n, :n])
+            if P is None:
+                Q = self._gram(sorted_views, ys, mirror=False)
+            elif labels is None:
+                Q = np.ascontiguousarray(P[:n, :n])
+            else:
+                Q = P[:n, :n] * np.outer(labels, labels)
             a, n_iter, violation = solve_dual_mprgp(Q, C, tol, max_iter)
         else:
             solve = {"newton": solve_dual_newton, "lbfgsb": solve_dual_lbfgsb,

@@ -240,36 +240,46 @@ def solve_dual_mprgp(Q: np.ndarray, C: float, tol: float,
     return x, max(it, 1), _kkt_violation(x, g, C)
 
 
-def solve_dual_smo(P: np.ndarray, C: float, tol: float,
-                   max_iter: int | None) -> tuple[np.ndarray, int, float]:
+def solve_dual_smo(P: np.ndarray, C: float, tol: float, max_iter: int | None,
+                   labels: np.ndarray | None = None) -> tuple[np.ndarray, int, float]:
     """libsvm's SMO (through :class:`sklearn.svm.SVC` with a precomputed kernel) on the dual.
 
-    ``P`` is (n + 1, n + 1): Q in its top-left block, zeros in the last row and column.
-    libsvm solves min 1/2 b'Hb - 1'b, 0 <= b_i <= C_i, y'b = 0 with H_ij = y_i y_j P_ij. The
-    n samples get label +1 and box 2C, the last (dummy) sample label -1, no curvature and a
-    box larger than any sum of the others, so the equality constraint only fixes the dummy
-    at b_d = sum_i b_i. What remains is min 1/2 b'Qb - 2 sum_i b_i on [0, 2C]^n, that is
-    b = 2 alpha. libsvm's stopping rule (largest violating pair <= eps) with the dummy
-    always free becomes |projected gradient| <= eps / 2 for alpha, so eps = 2 tol.
-    libsvm caches kernel columns in single precision, so below a KKT violation of about
-    1e-7 it cannot go; a result above ``tol`` is finished by :func:`solve_dual_newton`.
+    ``P`` is (n + 2, n + 2): in its top-left block the dual matrix Q signed by ``labels``
+    (P_ij = y_i y_j Q_ij with y = ``labels``, one +-1 per sample, default all +1, so that
+    libsvm's H = y y' P is Q), zeros in the last two rows and columns; it is modified (the
+    two dummies' diagonal). libsvm solves min 1/2 b'Hb - 1'b, 0 <= b_i <= C_i, y'b = 0. Two
+    dummy samples, labelled +1 and -1, uncoupled from the others, with a tiny curvature
+    ``kappa`` and a box far above 1 / kappa, absorb the equality constraint: minimised
+    over them it leaves min 1/2 b'Qb - 1'b + kappa / 4 (y'b)^2 over the box, that is MMR's
+    dual (b = alpha) up to a gradient change <= kappa n C / 2 = tol / 100. With a free
+    dummy of either label, every pair of samples of opposite labels can rise together
+    (the moves of an SVM with an offset), which SMO needs far fewer iterations for than
+    the single moves of one dummy: label the two classes of a binary problem by their
+    output sign and Q becomes an ordinary positive kernel. libsvm's stopping rule (largest
+    violating pair <= eps, the dummies' gradients ~0) bounds every |projected gradient| by
+    eps, so eps = tol / 2 leaves room for libsvm's single-precision kernel cache; a result
+    above ``tol`` is finished by :func:`solve_dual_newton`.
 
     Returns (alpha, SMO iterations (+ Newton polish), final KKT violation).
     """
-    n = P.shape[0] - 1
-    y = np.ones(n + 1)
-    y[n] = -1.0
-    weight = np.ones(n + 1)
-    weight[n] = (2.0 * C * n + 1.0) / (2.0 * C)  # dummy's box: 2Cn + 1
-    support, dual_coef, n_iter = _libsvm_fit(np.ascontiguousarray(P, dtype=np.float64), y,
-                                             weight, C, tol, max_iter)
-    alpha = np.zeros(n + 1)
-    alpha[support] = np.abs(dual_coef) / 2.0
+    n = P.shape[0] - 2
+    y = np.ones(n) if labels is None else np.asarray(labels, dtype=np.float64)
+    kappa = 0.02 * tol / (n * C)
+    P[n, n] = P[n + 1, n + 1] = kappa
+    lab = np.concatenate([y, [1.0, -1.0]])
+    weight = np.ones(n + 2)
+    weight[n:] = (1.0 / kappa + n * C + 1.0) / C  # the dummies' box: 1 / kappa + n C + 1
+    support, dual_coef, n_iter = _libsvm_fit(np.ascontiguousarray(P, dtype=np.float64), lab,
+                                             weight, C, 0.5 * tol, max_iter)
+    P[n, n] = P[n + 1, n + 1] = 0.0
+    alpha = np.zeros(n + 2)
+    alpha[support] = np.abs(dual_coef)
     alpha = np.clip(alpha[:n], 0.0, C)
-    violation = _kkt_violation(alpha, P[:n, :n] @ alpha - 1.0, C)
+    grad = y * (P[:n, :n] @ (y * alpha)) - 1.0
+    violation = _kkt_violation(alpha, grad, C)
     budget = DEFAULT_MAX_ITER if max_iter is None else int(max_iter) - n_iter
     if violation > tol and budget > 0:
-        Q = np.ascontiguousarray(P[:n, :n])
+        Q = P[:n, :n] * np.outer(y, y)
         alpha, steps, violation = solve_dual_newton(Q, C, tol, budget, alpha0=alpha)
         n_iter += steps
     return alpha, n_iter, violation
@@ -285,11 +295,11 @@ def _libsvm_fit(P: np.ndarray, y: np.ndarray, weight: np.ndarray, C: float, tol:
         _libsvm.set_verbosity_wrap(0)
         support, _, _, dual_coef, _, _, _, _, n_iter = _libsvm.fit(
             P, (y > 0).astype(np.float64), svm_type=0, sample_weight=weight,
-            class_weight=np.empty(0), kernel="precomputed", C=2.0 * C, nu=0.5,
-            probability=0, degree=3, shrinking=1, tol=2.0 * tol, cache_size=200.0,
+            class_weight=np.empty(0), kernel="precomputed", C=C, nu=0.5,
+            probability=0, degree=3, shrinking=1, tol=tol, cache_size=200.0,
             coef0=0.0, gamma=0.0, epsilon=0.1, max_iter=limit, random_seed=0)
         return np.asarray(support), np.abs(dual_coef[0]), max(int(np.sum(n_iter)), 1)
-    svm = SVC(kernel="precomputed", C=2.0 * C, tol=2.0 * tol, shrinking=True, max_iter=limit)
+    svm = SVC(kernel="precomputed", C=C, tol=tol, shrinking=True, max_iter=limit)
     with warnings.catch_warnings(), config_context(skip_parameter_validation=True,
                                                    assume_finite=True):
         warnings.simplefilter("ignore", ConvergenceWarning)

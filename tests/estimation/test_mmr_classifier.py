@@ -54,9 +54,10 @@ def test_sensible_on_noisy_data_compared_with_svc():
     assert mmr >= svc - 0.06
 
 
+@pytest.mark.parametrize("centers", [4, 2])  # two classes: SMO with the output signs
 @pytest.mark.parametrize("sigma", [0.2, 1.0])
-def test_solvers_reach_the_same_optimum(sigma):
-    X, y = make_blobs(n_samples=150, centers=4, cluster_std=2.5, random_state=5)
+def test_solvers_reach_the_same_optimum(sigma, centers):
+    X, y = make_blobs(n_samples=150, centers=centers, cluster_std=2.5, random_state=5)
     fits = [MMRClassifier(C=0.5, sigma=sigma, tol=1e-7, max_iter=20000, solver=s).fit(X, y)
             for s in ("newton", "smo", "mprgp", "lbfgsb", "cd")]
     for f in fits:
@@ -66,6 +67,45 @@ def test_solvers_reach_the_same_optimum(sigma):
         np.testing.assert_allclose(f.alpha_, fits[0].alpha_, atol=1e-4)
         np.testing.assert_allclose(f.decision_function(X), fits[0].decision_function(X),
                                    atol=1e-4)
+
+
+@pytest.mark.parametrize("C", [0.3, 3.0, 30.0])
+def test_binary_smo_meets_tol_in_few_iterations(C):
+    # The two dummies let pairs of opposite classes rise together: far fewer SMO steps
+    # than samples' single moves (the one-dummy form took 3-5 x as many here).
+    X, y = load_breast_cancer(return_X_y=True)
+    X = StandardScaler().fit_transform(X)
+    clf = MMRClassifier(C=C, sigma=1.0, solver="smo").fit(X, y)
+    assert clf.kkt_violation_ <= clf.tol
+    assert clf.n_iter_ < 1.5 * X.shape[0]
+    exact = MMRClassifier(C=C, sigma=1.0, solver="newton", tol=1e-8).fit(X, y)
+    np.testing.assert_allclose(clf.decision_function(X), exact.decision_function(X),
+                               atol=0.05 * max(1.0, float(np.abs(exact.alpha_).max())))
+
+
+def test_single_precision_gram_matches_double():
+    X, y = make_classification(n_samples=300, n_features=12, n_informative=6, n_classes=3,
+                               random_state=2)
+    for sigma in (0.1, 0.5, 2.0):
+        fast = MMRClassifier(sigma=sigma).fit(X, y)  # tol 1e-3: single-precision Gram
+        views = fast._prepare(X)
+        order = np.argsort(fast.classes_.searchsorted(y), kind="stable")
+        ys = fast.classes_.searchsorted(y)[order]
+        sv = (views[0][order], [])
+        q32 = fast._gram(sv, ys)
+        fast.tol = 1e-6  # double precision
+        q64 = fast._gram(sv, ys)
+        # exponent off by ~1e-7 * 2 g = 1e-5 at sigma = 0.1
+        np.testing.assert_allclose(q32, q64, atol=2e-5)
+        assert q32.dtype == np.float64
+
+
+def test_auto_threshold_grows_with_the_sample_count():
+    from estimation.mmr import AUTO_MPRGP_BELOW, auto_mprgp_threshold
+
+    values = [auto_mprgp_threshold(n) for n in (10, 160, 300, 560, 5000)]
+    assert values == sorted(values)
+    assert values[0] == 0.8 and values[-1] == AUTO_MPRGP_BELOW
 
 
 def test_smo_through_libsvm_directly_matches_svc(monkeypatch):
