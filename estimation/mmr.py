@@ -352,12 +352,11 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         signs = np.array([1.0, -1.0]) if self.classes_.size == 2 else None
         labels = None if signs is None else signs[ys]
         if solver == "auto":  # judged on up to 64 evenly spaced rows of Q
+            rows = np.unique(np.linspace(0, n - 1, 64).astype(int))
             if n <= _SMALL:  # the whole matrix costs next to nothing: build it once
                 P = self._gram(sorted_views, ys, pad=True, signs=signs)
-                rows = np.arange(n)
-                mass = off_diagonal_mass(P[:n, :n], rows)  # the signs do not change it
+                mass = off_diagonal_mass(P[rows, :n], rows)  # the signs do not change it
             else:
-                rows = np.unique(np.linspace(0, n - 1, 64).astype(int))
                 mass = off_diagonal_mass(self._gram(sorted_views, ys, rows=rows), rows)
             solver = "mprgp" if mass < auto_mprgp_threshold(n) else "smo"
         if solver == "smo":
