@@ -69,8 +69,9 @@ def auto_mprgp_threshold(n: int) -> float:
     return min(AUTO_MPRGP_BELOW, max(0.8, 0.4 + n / 400.0))
 _BLOCK = 128  # rows per block of the training Gram matrix
 _SMALL = 512  # solver="auto" looks at the whole dual matrix up to this many samples
-# normalize="lift": the Gaussian Gram is computed in single precision when tol >= this
-SINGLE_PRECISION_TOL = 1e-5
+# normalize="lift": the Gaussian Gram is computed in single precision when tol >= this (and
+# MPRGP then works on it in single precision)
+SINGLE_PRECISION_TOL = 1e-4
 
 
 
@@ -186,12 +187,16 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
                              f"({self.classes_[0]!r})")
         self.view_indices_ = view_indices(self.views, X.shape[1])
         self.kernels_ = self._kernels(len(self.view_indices_))
-        self.view_means_ = [X[:, idx].mean(axis=0) for idx in self.view_indices_]
+        whole = np.arange(X.shape[1])
+        self._whole_views = [idx.size == whole.size and bool(np.all(idx == whole))
+                             for idx in self.view_indices_]
+        self.view_means_ = [self._columns(X, k).mean(axis=0)
+                            for k in range(len(self.view_indices_))]
         scales = []
-        for idx, mean in zip(self.view_indices_, self.view_means_, strict=True):
+        for k, mean in enumerate(self.view_means_):
             s = 1.0
             if self.normalize in ("scale", "lift"):
-                Z = X[:, idx] - mean
+                Z = self._columns(X, k) - mean
                 s = float(np.sqrt(np.einsum("ij,ij->", Z, Z) / Z.shape[0]))
                 s = s if s > 1e-12 else 1.0
             scales.append(s)
@@ -200,14 +205,18 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         self.output_codes_ = output_codes(self.classes_.size, freq)
         return y_idx
 
+    def _columns(self, X: np.ndarray, k: int) -> np.ndarray:
+        """The columns of view k (X itself when the view is every column, in order)."""
+        return X if self._whole_views[k] else X[:, self.view_indices_[k]]
+
     def _prepare(self, X: np.ndarray) -> tuple[np.ndarray | None, list[np.ndarray]]:
         """Centred, normalised views: (the Gaussian views side by side, or None; the other
         views, in order). A product of Gaussian kernels with one sigma is the Gaussian kernel
         of the concatenated views."""
         gauss, other = [], []
-        for name, idx, mean, s in zip(self.kernels_, self.view_indices_, self.view_means_,
-                                      self.view_scales_, strict=True):
-            Z = X[:, idx] - mean
+        for k, (name, mean, s) in enumerate(zip(self.kernels_, self.view_means_,
+                                                self.view_scales_, strict=True)):
+            Z = self._columns(X, k) - mean
             if self.normalize == "sphere":
                 Z = normalise_rows(Z)
             elif self.normalize == "scale":
@@ -241,7 +250,7 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
 
     def _gram(self, views: tuple, y_idx: np.ndarray, rows: np.ndarray | None = None,
               pad: bool = False, mirror: bool = True,
-              signs: np.ndarray | None = None) -> np.ndarray:
+              signs: np.ndarray | None = None, single: bool = False) -> np.ndarray:
         """Dual matrix Q = K_X * K_Y of the training rows (or its ``rows`` only), for
         samples **sorted by class** (``y_idx`` non-decreasing: every row block then lies in
         one class and its output-kernel factor is one row of K_Y). Up to ``_SMALL`` samples
@@ -250,7 +259,8 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         :func:`solve_dual_mprgp`). ``pad``: (n + 2, n + 2) with Q in the top-left block
         and zeros in the last two rows and columns (the layout of :func:`solve_dual_smo`).
         ``signs``: one +-1 per class; Q_ij is then multiplied by signs[y_i] signs[y_j] (the
-        labels libsvm sees)."""
+        labels libsvm sees). ``single``: return the unpadded matrix in single precision
+        when it is computed so (lifted Gaussian views, tol >= SINGLE_PRECISION_TOL)."""
         G, other = views
         n = y_idx.shape[0]
         KY = self.output_codes_ @ self.output_codes_.T
@@ -264,9 +274,12 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
             # then off by ~1e-7 * 2 g).
             g = 1.0 / (2.0 * float(self.sigma) ** 2)
             dtype = np.float32 if float(self.tol) >= SINGLE_PRECISION_TOL else np.float64
-            shift = dtype(2.0 * g * sum(k == "gaussian" for k in self.kernels_))
-            left = (2.0 * g * G).astype(dtype)
-            right = G.astype(dtype)
+            # [2 g x, -2 g views] . [z, 1]; x.z <= |x| |z|, so no clipping at 0 is needed
+            left = np.empty((n, G.shape[1] + 1), dtype=dtype)
+            np.multiply(G, 2.0 * g, out=left[:, :-1])
+            left[:, -1] = -2.0 * g * sum(k == "gaussian" for k in self.kernels_)
+            right = np.ones((n, G.shape[1] + 1), dtype=dtype)
+            right[:, :-1] = G
         elif G is not None:
             # The Gaussian factor comes straight out of one product of augmented rows:
             # [s x, -g |x|^2, 1] . [s z, 1, -g |z|^2] = -g |x - z|^2 with s^2 = 2 g.
@@ -282,9 +295,8 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
             K = None
             if G is not None:
                 K = left[r] @ right[c].T
-                if lifted:
-                    K -= shift
-                np.minimum(K, 0.0, out=K)
+                if not lifted:
+                    np.minimum(K, 0.0, out=K)
                 np.exp(K, out=K)
             for name, v in zip(names, other, strict=True):
                 F = dot_kernel(name, v[r], v[c], int(self.degree), float(self.coef0),
@@ -295,18 +307,23 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         if rows is not None:
             return block(rows, slice(None)) * KY[y_idx[rows]][:, y_idx]
         class_starts = np.flatnonzero(np.diff(y_idx)) + 1
-        P = np.empty((n + 2, n + 2) if pad else (n, n))
+        out = left.dtype if single and lifted and not pad else np.float64
         if n <= _SMALL:  # one product for the whole matrix; K_Y one number per class pair
             K = block(slice(None), slice(None))
             bounds = np.concatenate([[0], class_starts, [n]])
             for a0, a1 in zip(bounds[:-1], bounds[1:], strict=True):
                 for b0, b1 in zip(bounds[:-1], bounds[1:], strict=True):
-                    K[a0:a1, b0:b1] *= KY[y_idx[a0], y_idx[b0]]
+                    if KY[y_idx[a0], y_idx[b0]] != 1.0:
+                        K[a0:a1, b0:b1] *= KY[y_idx[a0], y_idx[b0]]
+            if not pad and K.dtype == out:
+                return K
+            P = np.empty((n + 2, n + 2) if pad else (n, n))
             P[:n, :n] = K
             if pad:
                 P[n:, :] = 0.0
                 P[:, n:] = 0.0
             return P
+        P = np.empty((n + 2, n + 2) if pad else (n, n), dtype=out)
         starts = np.union1d(np.arange(0, n, _BLOCK), class_starts)
         for i0, i1 in zip(starts, np.append(starts[1:], n), strict=True):
             up = P[i0:i1, i0:n]
@@ -331,11 +348,26 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         self._score_weights = (alpha[self.support_, None] * phi[self.support_]) \
             @ self.output_codes_.T
 
+    def _validate_fit_data(self, X, y) -> tuple[np.ndarray, np.ndarray]:
+        """validate_data(self, X, y, dtype=float64), with a fast path for what it would
+        pass through unchanged (finite float64 2-D array, 1-D labels of the same length:
+        only the fitted feature count is recorded); anything else goes through
+        validate_data, which converts it or raises its usual errors."""
+        if (type(X) is np.ndarray and X.dtype == np.float64 and X.ndim == 2
+                and X.shape[0] >= 2 and X.shape[1] >= 1 and type(y) is np.ndarray
+                and y.ndim == 1 and y.shape[0] == X.shape[0] and y.dtype.kind in "biuf"
+                and np.isfinite(X).all() and (y.dtype.kind != "f" or np.isfinite(y).all())):
+            self.n_features_in_ = X.shape[1]
+            if hasattr(self, "feature_names_in_"):
+                del self.feature_names_in_
+            return X, y
+        return validate_data(self, X, y, dtype=np.float64)
+
     # -- scikit-learn API ----------------------------------------------------------------
     def fit(self, X, y) -> MMRClassifier:
         """Fit the dual variables on training data X (n_samples, n_features), labels y."""
         self._check_params()
-        X, y = validate_data(self, X, y, dtype=np.float64)
+        X, y = self._validate_fit_data(X, y)
         y_idx = self._set_statistics(X, y)
         views = self._prepare(X)
         n = X.shape[0]
@@ -364,7 +396,7 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
             a, n_iter, violation = solve_dual_smo(P, C, tol, self.max_iter, labels)
         elif solver == "mprgp":
             if P is None:
-                Q = self._gram(sorted_views, ys, mirror=False)
+                Q = self._gram(sorted_views, ys, mirror=False, single=True)
             elif labels is None:
                 Q = np.ascontiguousarray(P[:n, :n])
             else:

@@ -12,7 +12,7 @@ import warnings
 
 import numpy as np
 from scipy.linalg import cho_factor, cho_solve
-from scipy.linalg.blas import dsymv
+from scipy.linalg.blas import dsymv, ssymv
 from scipy.optimize import Bounds, minimize
 from sklearn import config_context
 from sklearn.exceptions import ConvergenceWarning
@@ -159,8 +159,10 @@ def solve_dual_mprgp(Q: np.ndarray, C: float, tol: float,
     met, then a projected gradient step of length ``abar``, halved while it fails to
     decrease the objective) when a CG step would leave the box, and proportioning steps
     that free bound variables when their chopped gradient dominates. One product with Q per
-    iteration, read from the **upper triangle only** (BLAS dsymv; the lower triangle of
-    ``Q`` need not be filled). Fast when Q is well conditioned (narrow kernels).
+    iteration, read from the **upper triangle only** (BLAS dsymv, or ssymv for a
+    single-precision ``Q``: half the memory traffic, products off by ~1e-6; the lower
+    triangle of ``Q`` need not be filled). Fast when Q is well conditioned (narrow
+    kernels).
 
     Returns (alpha, iterations, final KKT violation).
     """
@@ -168,6 +170,8 @@ def solve_dual_mprgp(Q: np.ndarray, C: float, tol: float,
     QF = Q.T  # Fortran view of the C-ordered matrix: its lower triangle is Q's upper one
 
     def mv(v: np.ndarray) -> np.ndarray:
+        if QF.dtype == np.float32:
+            return ssymv(1.0, QF, v.astype(np.float32), lower=1).astype(np.float64)
         return dsymv(1.0, QF, v, lower=1)
 
     def split(x: np.ndarray, g: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
