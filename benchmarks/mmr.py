@@ -278,7 +278,28 @@ def main(argv: list[str] | None = None) -> dict:
     args = ap.parse_args(argv)
     if args.merge:
         return merge(args.merge, args.out)
-    rows = []
+    config = {"grids": {m: g for m, (_, g) in MODELS.items()},
+              "mmr_defaults": MODELS["MMR"][0]().get_params(),
+              "synthetic": {**SYNTHETIC, **SYNTHETIC_ARGS},
+              "outer_cv": f"RepeatedStratifiedKFold(n_splits={args.splits}, "
+                          f"n_repeats={args.cv_repeats}, random_state=problem seed), "
+                          "paired: both models on the same folds (before 2026-12-15: "
+                          "StratifiedKFold(4), one repeat)",
+              "inner_cv": "StratifiedKFold(3, shuffle=True, random_state=problem seed), "
+                          "the same folds for both models",
+              "accuracy_gap": "mean over the outer folds (repeats x folds) of MMR - SVC "
+                              "test accuracy on the same fold; se = std(ddof=1) / "
+                              "sqrt(repeats x folds); se_nb = std(ddof=1) * sqrt(1 / "
+                              "(repeats x folds) + n_test / n_train) (Nadeau-Bengio); "
+                              "within 2 points: mean gap >= -0.02",
+              "fit_time": "fit of the tuned pipeline (StandardScaler + model) on an outer "
+                          "training split, median over repeats x folds, models "
+                          "interleaved; ratio = MMR / SVC",
+              "repeats": args.repeats, "grid_search_jobs": args.jobs, "blas_threads": 1,
+              "python": platform.python_version(), "numpy": np.__version__,
+              "sklearn": sklearn.__version__}
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    rows: list[dict] = []
     print("           data n_trn | MMR test (cv) params | SVC test (cv) params | gap | "
           "fit CPU MMR / SVC (ratio) | predict CPU | MMR solver, warnings")
     with threadpool_limits(1):
@@ -286,33 +307,10 @@ def main(argv: list[str] | None = None) -> dict:
             rows.append(bench(name, X, y, seed, args.repeats, args.splits,
                               args.cv_repeats, args.jobs))
             print_row(rows[-1])
-    summary = summarise(rows)
-    print(json.dumps(summary, indent=1))
-    doc = {"config": {"grids": {m: g for m, (_, g) in MODELS.items()},
-                      "mmr_defaults": MODELS["MMR"][0]().get_params(),
-                      "synthetic": {**SYNTHETIC, **SYNTHETIC_ARGS},
-                      "outer_cv": f"RepeatedStratifiedKFold(n_splits={args.splits}, "
-                                  f"n_repeats={args.cv_repeats}, random_state=problem "
-                                  "seed), paired: both models on the same folds (before "
-                                  "2026-12-15: StratifiedKFold(4), one repeat)",
-                      "inner_cv": "StratifiedKFold(3, shuffle=True, random_state=problem "
-                                  "seed), the same folds for both models",
-                      "accuracy_gap": "mean over the outer folds (repeats x folds) of "
-                                      "MMR - SVC test accuracy on the same fold; se = "
-                                      "std(ddof=1) / sqrt(repeats x folds); se_nb = "
-                                      "std(ddof=1) * sqrt(1 / (repeats x folds) + "
-                                      "n_test / n_train) (Nadeau-Bengio); within 2 "
-                                      "points: mean gap >= -0.02",
-                      "fit_time": "fit of the tuned pipeline (StandardScaler + model) on "
-                                  "an outer training split, median over repeats x folds, "
-                                  "models interleaved; ratio = MMR / SVC",
-                      "repeats": args.repeats, "grid_search_jobs": args.jobs,
-                      "blas_threads": 1,
-                      "python": platform.python_version(), "numpy": np.__version__,
-                      "sklearn": sklearn.__version__},
-           "summary": summary, "rows": rows}
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(doc, indent=1) + "\n")
+            # written after every problem, so that an interrupted run leaves its rows
+            doc = {"config": config, "summary": summarise(rows), "rows": rows}
+            args.out.write_text(json.dumps(doc, indent=1) + "\n")
+    print(json.dumps(doc["summary"], indent=1))
     print(f"wrote {args.out}")
     return doc
 

@@ -17,10 +17,12 @@ counts. A kernel is evaluated per view and the view kernels are multiplied.
 
 The dual has box constraints only (no bias term). It is solved to a largest KKT violation
 (projected gradient) <= ``tol`` by libsvm's SMO (the problem is handed to
-:class:`sklearn.svm.SVC` with a precomputed kernel and one dummy sample that turns libsvm's
-equality constraint into a free variable, see :func:`solve_dual_smo`), by projected
-conjugate gradients (MPRGP), scipy's L-BFGS-B, an exact projected Newton method or
-coordinate ascent; ``solver="auto"`` picks SMO or MPRGP from the dual matrix.
+:class:`sklearn.svm.SVC` with a precomputed kernel and two uncoupled dummy samples that
+absorb libsvm's equality constraint; two-class problems are labelled by their output signs,
+see :func:`solve_dual_smo`), by projected conjugate gradients (MPRGP), scipy's L-BFGS-B, an
+exact projected Newton method or coordinate ascent; ``solver="auto"`` picks SMO or MPRGP
+from the dual matrix and the sample count. With ``normalize="lift"`` and tol >= 1e-4 the
+Gaussian Gram matrix is computed (and MPRGP run) in single precision.
 """
 
 from __future__ import annotations
