@@ -271,7 +271,8 @@ def main(argv: list[str] | None = None) -> dict:
     ap.add_argument("--cv-repeats", type=int, default=3,
                     help="repeats of the outer cross-validation (different shuffles)")
     ap.add_argument("--jobs", type=int, default=1,
-                    help="parallel grid-search fits (timed fits always run alone)")
+                    help="parallel grid-search fits (timed fits always run alone; "
+                         "ConvergenceWarnings raised in worker processes are not counted)")
     ap.add_argument("--out", type=Path, default=RESULTS / "mmr.json")
     ap.add_argument("--merge", nargs="+", type=Path,
                     help="merge these result files (disjoint --only runs) into --out")
