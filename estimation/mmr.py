@@ -17,10 +17,12 @@ counts. A kernel is evaluated per view and the view kernels are multiplied.
 
 The dual has box constraints only (no bias term). It is solved to a largest KKT violation
 (projected gradient) <= ``tol`` by libsvm's SMO (the problem is handed to
-:class:`sklearn.svm.SVC` with a precomputed kernel and one dummy sample that turns libsvm's
-equality constraint into a free variable, see :func:`solve_dual_smo`), by projected
-conjugate gradients (MPRGP), scipy's L-BFGS-B, an exact projected Newton method or
-coordinate ascent; ``solver="auto"`` picks SMO or MPRGP from the dual matrix.
+:class:`sklearn.svm.SVC` with a precomputed kernel and two uncoupled dummy samples that
+absorb libsvm's equality constraint; two-class problems are labelled by their output signs,
+see :func:`solve_dual_smo`), by projected conjugate gradients (MPRGP), scipy's L-BFGS-B, an
+exact projected Newton method or coordinate ascent; ``solver="auto"`` picks SMO or MPRGP
+from the dual matrix and the sample count. With ``normalize="lift"`` and tol >= 1e-4 the
+Gaussian Gram matrix is computed (and MPRGP run) in single precision.
 """
 
 from __future__ import annotations
@@ -57,10 +59,21 @@ KERNELS = ("linear", "gaussian", "polynomial")
 SOLVERS = ("auto", "smo", "mprgp", "lbfgsb", "newton", "cd")
 NORMALIZATIONS = ("lift", "scale", "sphere", "none")
 # solver="auto": MPRGP when the dual matrix is close to diagonal (RMS off-diagonal row norm
-# below this; it then converges in a few dozen matrix-vector products), SMO otherwise.
+# below a threshold; it then converges in a few dozen matrix-vector products), SMO otherwise.
+# The threshold grows with the sample count n, from 0.8 (n <= 160: MPRGP's per-iteration
+# Python cost is not paid back) to AUTO_MPRGP_BELOW (n >= 560): 0.4 + n / 400 in between,
+# the measured break-even of the two solvers' fit times on the benchmark's problems.
 AUTO_MPRGP_BELOW = 1.8
+
+
+def auto_mprgp_threshold(n: int) -> float:
+    """Off-diagonal mass below which solver="auto" picks MPRGP for n samples."""
+    return min(AUTO_MPRGP_BELOW, max(0.8, 0.4 + n / 400.0))
 _BLOCK = 128  # rows per block of the training Gram matrix
 _SMALL = 512  # solver="auto" looks at the whole dual matrix up to this many samples
+# normalize="lift": the Gaussian Gram is computed in single precision when tol >= this (and
+# MPRGP then works on it in single precision)
+SINGLE_PRECISION_TOL = 1e-4
 
 
 
@@ -176,12 +189,16 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
                              f"({self.classes_[0]!r})")
         self.view_indices_ = view_indices(self.views, X.shape[1])
         self.kernels_ = self._kernels(len(self.view_indices_))
-        self.view_means_ = [X[:, idx].mean(axis=0) for idx in self.view_indices_]
+        whole = np.arange(X.shape[1])
+        self._whole_views = [idx.size == whole.size and bool(np.all(idx == whole))
+                             for idx in self.view_indices_]
+        self.view_means_ = [self._columns(X, k).mean(axis=0)
+                            for k in range(len(self.view_indices_))]
         scales = []
-        for idx, mean in zip(self.view_indices_, self.view_means_, strict=True):
+        for k, mean in enumerate(self.view_means_):
             s = 1.0
             if self.normalize in ("scale", "lift"):
-                Z = X[:, idx] - mean
+                Z = self._columns(X, k) - mean
                 s = float(np.sqrt(np.einsum("ij,ij->", Z, Z) / Z.shape[0]))
                 s = s if s > 1e-12 else 1.0
             scales.append(s)
@@ -190,14 +207,18 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         self.output_codes_ = output_codes(self.classes_.size, freq)
         return y_idx
 
+    def _columns(self, X: np.ndarray, k: int) -> np.ndarray:
+        """The columns of view k (X itself when the view is every column, in order)."""
+        return X if self._whole_views[k] else X[:, self.view_indices_[k]]
+
     def _prepare(self, X: np.ndarray) -> tuple[np.ndarray | None, list[np.ndarray]]:
         """Centred, normalised views: (the Gaussian views side by side, or None; the other
         views, in order). A product of Gaussian kernels with one sigma is the Gaussian kernel
         of the concatenated views."""
         gauss, other = [], []
-        for name, idx, mean, s in zip(self.kernels_, self.view_indices_, self.view_means_,
-                                      self.view_scales_, strict=True):
-            Z = X[:, idx] - mean
+        for k, (name, mean, s) in enumerate(zip(self.kernels_, self.view_means_,
+                                                self.view_scales_, strict=True)):
+            Z = self._columns(X, k) - mean
             if self.normalize == "sphere":
                 Z = normalise_rows(Z)
             elif self.normalize == "scale":
@@ -230,20 +251,40 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         return K
 
     def _gram(self, views: tuple, y_idx: np.ndarray, rows: np.ndarray | None = None,
-              pad: bool = False, mirror: bool = True) -> np.ndarray:
+              pad: bool = False, mirror: bool = True,
+              signs: np.ndarray | None = None, single: bool = False) -> np.ndarray:
         """Dual matrix Q = K_X * K_Y of the training rows (or its ``rows`` only), for
         samples **sorted by class** (``y_idx`` non-decreasing: every row block then lies in
-        one class and its output-kernel factor is one row of K_Y). Built from row blocks of
-        the upper triangle, mirrored unless ``mirror`` is False (then the lower triangle is
-        left unset: for :func:`solve_dual_mprgp`). ``pad``: (n + 1, n + 1) with Q in the
-        top-left block and zeros in the last row and column (the layout of
-        :func:`solve_dual_smo`)."""
+        one class and its output-kernel factor is one row of K_Y). Up to ``_SMALL`` samples
+        in one piece; beyond, built from row blocks of the upper triangle, mirrored unless
+        ``mirror`` is False (then the lower triangle is left unset: for
+        :func:`solve_dual_mprgp`). ``pad``: (n + 2, n + 2) with Q in the top-left block
+        and zeros in the last two rows and columns (the layout of :func:`solve_dual_smo`).
+        ``signs``: one +-1 per class; Q_ij is then multiplied by signs[y_i] signs[y_j] (the
+        labels libsvm sees). ``single``: return the unpadded matrix in single precision
+        when it is computed so (lifted Gaussian views, tol >= SINGLE_PRECISION_TOL)."""
         G, other = views
         n = y_idx.shape[0]
         KY = self.output_codes_ @ self.output_codes_.T
-        # The Gaussian factor comes straight out of one product of augmented rows:
-        # [s x, -g |x|^2, 1] . [s z, 1, -g |z|^2] = -g |x - z|^2 with s^2 = 2 g.
-        if G is not None:
+        if signs is not None:
+            KY = KY * np.outer(signs, signs)
+        lifted = G is not None and self.normalize == "lift"
+        if lifted:
+            # Every lifted view is a unit row, so |x|^2 = |z|^2 = (Gaussian views) and
+            # -g |x - z|^2 = 2 g (x.z - views): one product, in single precision unless
+            # tol is tight (libsvm caches Q in single precision anyway; the exponent is
+            # then off by ~1e-7 * 2 g).
+            g = 1.0 / (2.0 * float(self.sigma) ** 2)
+            dtype = np.float32 if float(self.tol) >= SINGLE_PRECISION_TOL else np.float64
+            # [2 g x, -2 g views] . [z, 1]; x.z <= |x| |z|, so no clipping at 0 is needed
+            left = np.empty((n, G.shape[1] + 1), dtype=dtype)
+            np.multiply(G, 2.0 * g, out=left[:, :-1])
+            left[:, -1] = -2.0 * g * sum(k == "gaussian" for k in self.kernels_)
+            right = np.ones((n, G.shape[1] + 1), dtype=dtype)
+            right[:, :-1] = G
+        elif G is not None:
+            # The Gaussian factor comes straight out of one product of augmented rows:
+            # [s x, -g |x|^2, 1] . [s z, 1, -g |z|^2] = -g |x - z|^2 with s^2 = 2 g.
             g = 1.0 / (2.0 * float(self.sigma) ** 2)
             hsq = g * np.einsum("ij,ij->i", G, G)
             Gs = np.sqrt(2.0 * g) * G
@@ -256,7 +297,8 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
             K = None
             if G is not None:
                 K = left[r] @ right[c].T
-                np.minimum(K, 0.0, out=K)
+                if not lifted:
+                    np.minimum(K, 0.0, out=K)
                 np.exp(K, out=K)
             for name, v in zip(names, other, strict=True):
                 F = dot_kernel(name, v[r], v[c], int(self.degree), float(self.coef0),
@@ -267,7 +309,23 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         if rows is not None:
             return block(rows, slice(None)) * KY[y_idx[rows]][:, y_idx]
         class_starts = np.flatnonzero(np.diff(y_idx)) + 1
-        P = np.empty((n + 1, n + 1) if pad else (n, n))
+        out = left.dtype if single and lifted and not pad else np.float64
+        if n <= _SMALL:  # one product for the whole matrix; K_Y one number per class pair
+            K = block(slice(None), slice(None))
+            bounds = np.concatenate([[0], class_starts, [n]])
+            for a0, a1 in zip(bounds[:-1], bounds[1:], strict=True):
+                for b0, b1 in zip(bounds[:-1], bounds[1:], strict=True):
+                    if KY[y_idx[a0], y_idx[b0]] != 1.0:
+                        K[a0:a1, b0:b1] *= KY[y_idx[a0], y_idx[b0]]
+            if not pad and K.dtype == out:
+                return K
+            P = np.empty((n + 2, n + 2) if pad else (n, n))
+            P[:n, :n] = K
+            if pad:
+                P[n:, :] = 0.0
+                P[:, n:] = 0.0
+            return P
+        P = np.empty((n + 2, n + 2) if pad else (n, n), dtype=out)
         starts = np.union1d(np.arange(0, n, _BLOCK), class_starts)
         for i0, i1 in zip(starts, np.append(starts[1:], n), strict=True):
             up = P[i0:i1, i0:n]
@@ -275,8 +333,8 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
             if mirror:
                 P[i1:n, i0:i1] = up[:, i1 - i0:].T
         if pad:
-            P[n, :] = 0.0
-            P[:, n] = 0.0
+            P[n:, :] = 0.0
+            P[:, n:] = 0.0
         return P
 
     def _set_dual(self, views: tuple, y_idx: np.ndarray, alpha: np.ndarray) -> None:
@@ -292,11 +350,26 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         self._score_weights = (alpha[self.support_, None] * phi[self.support_]) \
             @ self.output_codes_.T
 
+    def _validate_fit_data(self, X, y) -> tuple[np.ndarray, np.ndarray]:
+        """validate_data(self, X, y, dtype=float64), with a fast path for what it would
+        pass through unchanged (finite float64 2-D array, 1-D labels of the same length:
+        only the fitted feature count is recorded); anything else goes through
+        validate_data, which converts it or raises its usual errors."""
+        if (type(X) is np.ndarray and X.dtype == np.float64 and X.ndim == 2
+                and X.shape[0] >= 2 and X.shape[1] >= 1 and type(y) is np.ndarray
+                and y.ndim == 1 and y.shape[0] == X.shape[0] and y.dtype.kind in "biuf"
+                and np.isfinite(X).all() and (y.dtype.kind != "f" or np.isfinite(y).all())):
+            self.n_features_in_ = X.shape[1]
+            if hasattr(self, "feature_names_in_"):
+                del self.feature_names_in_
+            return X, y
+        return validate_data(self, X, y, dtype=np.float64)
+
     # -- scikit-learn API ----------------------------------------------------------------
     def fit(self, X, y) -> MMRClassifier:
         """Fit the dual variables on training data X (n_samples, n_features), labels y."""
         self._check_params()
-        X, y = validate_data(self, X, y, dtype=np.float64)
+        X, y = self._validate_fit_data(X, y)
         y_idx = self._set_statistics(X, y)
         views = self._prepare(X)
         n = X.shape[0]
@@ -308,21 +381,28 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         C, tol = float(self.C), float(self.tol)
         max_iter = DEFAULT_MAX_ITER if self.max_iter is None else int(self.max_iter)
         solver, P = self.solver, None
+        # libsvm's labels (see solve_dual_smo): for two classes their output signs, so that
+        # the matrix it sees is the input kernel itself.
+        signs = np.array([1.0, -1.0]) if self.classes_.size == 2 else None
+        labels = None if signs is None else signs[ys]
         if solver == "auto":  # judged on up to 64 evenly spaced rows of Q
+            rows = np.unique(np.linspace(0, n - 1, 64).astype(int))
             if n <= _SMALL:  # the whole matrix costs next to nothing: build it once
-                P = self._gram(sorted_views, ys, pad=True)
-                rows = np.arange(n)
-                mass = off_diagonal_mass(P[:n, :n], rows)
+                P = self._gram(sorted_views, ys, pad=True, signs=signs)
+                mass = off_diagonal_mass(P[rows, :n], rows)  # the signs do not change it
             else:
-                rows = np.unique(np.linspace(0, n - 1, 64).astype(int))
                 mass = off_diagonal_mass(self._gram(sorted_views, ys, rows=rows), rows)
-            solver = "mprgp" if mass < AUTO_MPRGP_BELOW else "smo"
+            solver = "mprgp" if mass < auto_mprgp_threshold(n) else "smo"
         if solver == "smo":
-            P = self._gram(sorted_views, ys, pad=True) if P is None else P
-            a, n_iter, violation = solve_dual_smo(P, C, tol, self.max_iter)
+            P = self._gram(sorted_views, ys, pad=True, signs=signs) if P is None else P
+            a, n_iter, violation = solve_dual_smo(P, C, tol, self.max_iter, labels)
         elif solver == "mprgp":
-            Q = self._gram(sorted_views, ys, mirror=False) if P is None \
-                else np.ascontiguousarray(P[:n, :n])
+            if P is None:
+                Q = self._gram(sorted_views, ys, mirror=False, single=True)
+            elif labels is None:
+                Q = np.ascontiguousarray(P[:n, :n])
+            else:
+                Q = P[:n, :n] * np.outer(labels, labels)
             a, n_iter, violation = solve_dual_mprgp(Q, C, tol, max_iter)
         else:
             solve = {"newton": solve_dual_newton, "lbfgsb": solve_dual_lbfgsb,
