@@ -5,7 +5,8 @@
   book, a 3 s, 10 N press, release).
 * ``ceiling``: the same scene and the same contacts with only Drake's C++ step running. The
   skill is run once through the whole station while a Simulator monitor records, at every
-  plant step, the plant's state and the actuation the Python controllers commanded; then a
+  plant step, the plant's state and the inputs the Python systems gave the plant (arm
+  torques, the hands' desired joint states: their PD runs in the plant); then a
   plant + scene graph alone (same scenario, same book) is started from the recorded state and
   driven by C++ zero-order-hold sources replaying those actuations (the plant steps on exactly
   the same inputs, so it retraces the same contacts; ``replay_state_error`` checks it). No
@@ -96,7 +97,7 @@ def _record(program: Program) -> dict:
     plant, pctx = world.plant, world._plant_ctx
     insts = [plant.GetModelInstanceByName(f"{a}_{part}")
              for a in world.scenario.arms for part in ("arm", "hand")]
-    ports = [plant.get_actuation_input_port(i) for i in insts]
+    ports = [_replayed_port(plant, i) for i in insts]
     times, inputs = [], []
     driver, driver_ctx = world.driver, world._driver_ctx
 
@@ -121,6 +122,14 @@ def _record(program: Program) -> dict:
             "x_end": plant.GetPositionsAndVelocities(pctx).copy()}
 
 
+def _replayed_port(plant, inst):
+    """What the Python systems feed the plant: an arm's joint torques; a hand's desired state
+    (the hand's joint PD runs inside the plant)."""
+    if plant.GetModelInstanceName(inst).endswith("_hand"):
+        return plant.get_desired_state_input_port(inst)
+    return plant.get_actuation_input_port(inst)
+
+
 def _plant_only(scenario, book_params):
     """Plant + scene graph of the station's scene (same models, book, contact settings)."""
     from pydrake.multibody.parsing import (
@@ -133,7 +142,7 @@ def _plant_only(scenario, book_params):
     from pydrake.systems.framework import DiagramBuilder
 
     import models
-    from diagrams.station import _filter_wrist_self_collisions
+    from diagrams.station import _filter_wrist_self_collisions, _set_hand_pd_gains
     from models.book import book_sdf
 
     builder = DiagramBuilder()
@@ -145,6 +154,7 @@ def _plant_only(scenario, book_params):
     ProcessModelDirectives(ModelDirectives(directives=directives), plant, parser)
     if scenario.add_object:
         parser.AddModelsFromString(book_sdf(book_params), "sdf")
+    _set_hand_pd_gains(plant, scenario)
     plant.Finalize()
     _filter_wrist_self_collisions(plant, scene_graph, scenario.arms)
     return builder, plant
@@ -172,7 +182,7 @@ def ceiling(program: Program, repeats: int) -> dict:
             u = np.hstack([u, u[:, -1:]])
             src = builder.AddSystem(TrajectorySource(
                 PiecewisePolynomial.ZeroOrderHold(breaks, u)))
-            builder.Connect(src.get_output_port(), plant.get_actuation_input_port(inst))
+            builder.Connect(src.get_output_port(), _replayed_port(plant, inst))
         diagram = builder.Build()
         sim = Simulator(diagram)
         ctx = sim.get_mutable_context()
