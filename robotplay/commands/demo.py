@@ -6,8 +6,9 @@ stopped when run again.
 
 The sizes (``DEMO``) come from the measured cost of a roll-out (about 11 s of wall time
 each with 2 in parallel on 2 cores) and of a supervisor-prepared database book (about 45 s):
-50 roll-outs leave room for the last 10 to show the learned mapping. The learning rate is the one setting that differs from a paper-scale session:
-state -> preparatory weights start at ``h_init`` = 50 instead of 200, so one success (+1000)
+50 roll-outs leave room for the last 10 to show the learned mapping. The learning rate is
+the one setting that differs from a paper-scale session: state -> preparatory weights start
+at ``h_init`` = 50 instead of 200, so one success (+1000)
 makes a choice likely (p ~ 0.84) and a failure (-30) makes it much less likely. Lower
 values lock in too fast: with 3 books per state (slide CV accuracy 0.75) and h_init = 20,
 one roll-out whose tail-facing book was read as head-facing succeeded with rotate_90 and
