@@ -69,12 +69,13 @@ AUTO_MPRGP_BELOW = 1.8
 def auto_mprgp_threshold(n: int) -> float:
     """Off-diagonal mass below which solver="auto" picks MPRGP for n samples."""
     return min(AUTO_MPRGP_BELOW, max(0.8, 0.4 + n / 400.0))
+
+
 _BLOCK = 128  # rows per block of the training Gram matrix
 _SMALL = 512  # solver="auto" looks at the whole dual matrix up to this many samples
 # normalize="lift": the Gaussian Gram is computed in single precision when tol >= this (and
 # MPRGP then works on it in single precision)
 SINGLE_PRECISION_TOL = 1e-4
-
 
 
 class MMRClassifier(ClassifierMixin, BaseEstimator):
