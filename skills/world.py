@@ -7,6 +7,7 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.math import SpatialVelocity
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, EventStatus
+from pydrake.systems.primitives import ConstantVectorSource
 
 from diagrams.pose import yaw_of
 from diagrams.scenario import Scenario
@@ -49,25 +50,17 @@ class World:
                                 station.GetInputPort(f"{a}_arm.{port}"))
             builder.Connect(driver.GetOutputPort(f"{a}_hand.position_desired"),
                             station.GetInputPort(f"{a}_hand.position_desired"))
-        if station.HasOutputPort("object.visible_size"):
-            builder.Connect(station.GetOutputPort("object.visible_size"),
-                            driver.GetInputPort("object_size"))
-        else:
-            from pydrake.systems.primitives import ConstantVectorSource
-
-            zero = builder.AddSystem(ConstantVectorSource(np.zeros(3)))
-            builder.Connect(zero.get_output_port(), driver.GetInputPort("object_size"))
-        self._views = []
-        for role in ("object", "item"):
-            port = f"{role}.visible_pose"
-            if station.HasOutputPort(port):
-                builder.Connect(station.GetOutputPort(port), driver.GetInputPort(f"{role}_pose"))
-                self._views.append(role)
+        # The cameras' views: from the station when it has the object (or item), else zeros.
+        self._views = [role for role in ("object", "item")
+                       if station.HasOutputPort(f"{role}.visible_pose")]
+        for source, sink, size in (("object.visible_pose", "object_pose", 4),
+                                   ("item.visible_pose", "item_pose", 4),
+                                   ("object.visible_size", "object_size", 3)):
+            if station.HasOutputPort(source):
+                builder.Connect(station.GetOutputPort(source), driver.GetInputPort(sink))
             else:
-                from pydrake.systems.primitives import ConstantVectorSource
-
-                zero = builder.AddSystem(ConstantVectorSource(np.zeros(4)))
-                builder.Connect(zero.get_output_port(), driver.GetInputPort(f"{role}_pose"))
+                zero = builder.AddSystem(ConstantVectorSource(np.zeros(size)))
+                builder.Connect(zero.get_output_port(), driver.GetInputPort(sink))
         self.diagram = builder.Build()
         self.station, self.driver = station, driver
         self.meshcat = meshcat
@@ -132,7 +125,8 @@ class World:
         out = {role: [float(v) for v in self.station.GetOutputPort(
             f"{role}.visible_pose").Eval(self._station_ctx)] for role in self._views}
         if self.kind is not None:
-            out["object_size"] = [float(v) for v in self.kind.size(self.object_params)]
+            out["object_size"] = [float(v) for v in self.station.GetOutputPort(
+                "object.visible_size").Eval(self._station_ctx)]
             out["object_up"] = float(self.object_pose().rotation().matrix()[2, 2])
         return out
 
