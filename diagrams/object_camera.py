@@ -26,6 +26,9 @@ class ObjectCamera(LeafSystem):
             [−π/2, π/2)].
         visible_size (3): the outline's extent along the body's x, y, z (m), as the camera
             measures it on the object lying flat (constant).
+        visible_tilt (1): the angle (deg) between the object's body z axis (a book's cover
+            normal) and the world's up: 0 lying on its bottom face, 90 standing on an edge,
+            180 upside down (what a depth camera sees of the face's slant).
     """
 
     def __init__(self, body_index: int, size=(0.0, 0.0, 0.0)):
@@ -36,6 +39,7 @@ class ObjectCamera(LeafSystem):
         self.DeclareVectorOutputPort("visible_pose", 4, self._calc)
         self.DeclareVectorOutputPort("visible_size", 3, self._calc_size,
                                      {self.nothing_ticket()})
+        self.DeclareVectorOutputPort("visible_tilt", 1, self._calc_tilt)
 
     def _calc(self, context, output: BasicVector):
         X = self.get_input_port(0).Eval(context)[self._body]
@@ -44,3 +48,8 @@ class ObjectCamera(LeafSystem):
 
     def _calc_size(self, context, output: BasicVector):
         output.SetFromVector(self._size)
+
+    def _calc_tilt(self, context, output: BasicVector):
+        X = self.get_input_port(0).Eval(context)[self._body]
+        up = float(np.clip(X.rotation().matrix()[2, 2], -1.0, 1.0))
+        output.SetFromVector([np.degrees(np.arccos(up))])

@@ -21,11 +21,12 @@ Exported ports, for each arm ``a`` in ``scenario.arms`` (``left``/``right``):
 ====================  ======  =====================================================
 
 plus ``object.visible_pose`` (camera: [x, y, z, yaw mod π] of the object's body, e.g. the book
-or the box) and ``object.visible_size`` (its outline's extent along the body axes) when an
-object is present, ``item.visible_pose`` (the same for the object's item, e.g. the box task's
-bar) when it has one, ``body_poses`` and ``contact_results`` (for experimenters' ground
-truth, not for skills), and the optional input ``applied_spatial_force`` (external
-disturbances, e.g. in tests).
+or the box), ``object.visible_size`` (its outline's extent along the body axes) and
+``object.visible_tilt`` (its face's slant from level, deg) when an object is present,
+``item.visible_pose`` (the same for the object's item, e.g. the box task's bar) when it has
+one, ``body_poses`` and ``contact_results`` (for experimenters' ground truth, not for
+skills), and the optional input ``applied_spatial_force`` (external disturbances, e.g. in
+tests).
 """
 
 
@@ -211,6 +212,7 @@ def make_station(
             builder.ExportOutput(cam.GetOutputPort("visible_pose"), f"{role}.visible_pose")
             if role == "object":  # (the item's outline is not used)
                 builder.ExportOutput(cam.GetOutputPort("visible_size"), "object.visible_size")
+                builder.ExportOutput(cam.GetOutputPort("visible_tilt"), "object.visible_tilt")
     builder.ExportInput(plant.get_applied_spatial_force_input_port(), "applied_spatial_force")
     builder.ExportOutput(plant.get_body_poses_output_port(), "body_poses")
     builder.ExportOutput(plant.get_contact_results_output_port(), "contact_results")

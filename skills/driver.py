@@ -127,7 +127,9 @@ class SkillDriver(LeafSystem):
         a_arm.ee_pose (7), a_arm.wrench (6): the station's measurements.
     and ``object_pose`` (4), ``item_pose`` (4): the cameras' [x, y, z, yaw mod π] of the
     object and of the item a skill carries (zeros where there is none); ``object_size`` (3):
-    the camera outline's extent along the object body's axes (for ``anchor``).
+    the camera outline's extent along the object body's axes (for ``anchor``);
+    ``object_tilt`` (1): the camera's slant of the object's face from level (deg, for
+    ``tilt`` guards).
     Output ports, per arm ``a``:
         a_arm.pose_desired (7), a_arm.stiffness (6), a_arm.wrench_feedforward (6),
         a_hand.position_desired (7, rad).
@@ -146,6 +148,7 @@ class SkillDriver(LeafSystem):
         self._obj = self.DeclareVectorInputPort("object_pose", 4)
         self._item = self.DeclareVectorInputPort("item_pose", 4)
         self._size = self.DeclareVectorInputPort("object_size", 3)
+        self._tilt = self.DeclareVectorInputPort("object_tilt", 1)
         self._state = self.DeclareAbstractState(AbstractValue.Make(self.idle_memory()))
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
         deps = {self.abstract_state_ticket(self._state)}
@@ -204,6 +207,8 @@ class SkillDriver(LeafSystem):
             X0 = vector_to_pose(m.cmd[arm].pose)
             d = np.asarray(target.xyz, float)
             if target.frame == "start_object":  # the offset along the object's axes
+                if any(target.anchor):
+                    d = d + 0.5 * np.asarray(target.anchor, float) * m.object_size
                 d = RotationMatrix.MakeZRotation(robot_aligned_yaw(m.object[3])) @ d
             X = RigidTransform(X0.rotation() @ RotationMatrix(rpy), X0.translation() + d)
         else:
@@ -265,7 +270,8 @@ class SkillDriver(LeafSystem):
             fired = False
             g = phase.guard
             if g is not None and tau > 0.0:
-                f = self._world_force(context, g.arm)[g.axis]
+                f = (float(self._tilt.Eval(context)[0]) if g.signal == "tilt"
+                     else self._world_force(context, g.arm)[g.axis])
                 fired = (g.above is not None and f > g.above) or (
                     g.below is not None and f < g.below)
             if tau + 1e-9 < phase.duration and not fired:
@@ -284,8 +290,9 @@ class SkillDriver(LeafSystem):
                     m.cmd[a].pose = m.pose_to[a].copy()
                     m.cmd[a].hand = m.hand_to[a].copy()
             else:
-                # Stop on contact: the guarded arm's target becomes where it is now.
-                m.cmd[g.arm].pose = np.array(self._in[g.arm][0].Eval(context))
+                if g.signal == "force":
+                    # Stop on contact: the guarded arm's target becomes where it is now.
+                    m.cmd[g.arm].pose = np.array(self._in[g.arm][0].Eval(context))
                 m.events.append((f"guard:{phase.name}", t))
             if phase.log and m.windows:
                 m.windows[-1][1] = t

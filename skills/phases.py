@@ -9,7 +9,8 @@ a skill carries, e.g. the box task's cube); ``start`` (the arm's target
 when the phase starts; offsets in world axes); ``start_object`` (the same, offsets along the
 object frame's axes, so a book lying a few degrees off still gets pushed along its own
 edges). A target in the ``object`` frame may be anchored on the camera's outline of the object
-(``anchor``: multiples of its half extents). Positions are metres, angles degrees.
+(``anchor``: multiples of its half extents); in ``start_object`` the anchor adds that many
+half extents to the offset. Positions are metres, angles degrees.
 """
 
 import dataclasses as dc
@@ -38,9 +39,10 @@ class ArmTarget:
     # unchanged in the start frame.
     rpy: list[float] = dc.field(default_factory=list)
     frame: str = "object"
-    # Frame ``object`` only: shift the frame's origin by these multiples of the camera
-    # outline's half extents along the object axes, e.g. [0, 1, 0]: the middle of the edge on
-    # the object frame's +y side; [-1, 0, 1]: the top of the robot-facing edge.
+    # Frame ``object``: shift the frame's origin by these multiples of the camera outline's
+    # half extents along the object axes, e.g. [0, 1, 0]: the middle of the edge on the object
+    # frame's +y side; [-1, 0, 1]: the top of the robot-facing edge. Frame ``start_object``:
+    # add them to the offset (e.g. [0, 1, 0]: one half length further along +y).
     anchor: list[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])
     # [rot x3 (N·m/rad), trans x3 (N/m)], world axes; empty: keep the previous phase's.
     stiffness: list[float] = dc.field(default_factory=list)
@@ -53,14 +55,20 @@ class ArmTarget:
     hold: bool = False
 
 
+GUARD_SIGNALS = ("force", "tilt")
+
+
 @dc.dataclass
 class Guard:
-    """End a phase early when an arm's wrist force (world axes, N) crosses a threshold."""
+    """End a phase early when a measurement crosses a threshold: ``signal`` ``force``, an arm's
+    wrist force along a world axis (N); ``tilt``, the camera's slant of the object's face from
+    level (deg; 0 lying, 90 standing on an edge; ``arm`` and ``axis`` unused)."""
 
     arm: str = "right"
     axis: int = 2
     above: float | None = None
     below: float | None = None
+    signal: str = "force"
 
 
 @dc.dataclass

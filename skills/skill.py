@@ -12,7 +12,7 @@ from pathlib import Path
 
 from pydrake.common.yaml import yaml_load_typed
 
-from skills.phases import HAND_POSTURES, Phase, Program
+from skills.phases import GUARD_SIGNALS, HAND_POSTURES, Phase, Program
 
 KINDS = ("sensing", "preparatory", "complex")
 FRAMES = ("world", "object", "item", "start", "start_object")
@@ -71,8 +71,9 @@ def validate_skill(s: Skill) -> Skill:
                 bad(where, f"{arm}: unknown frame '{t.frame}' (one of {list(FRAMES)})")
             if len(t.anchor) != 3 or any(abs(a) > 1.0 for a in t.anchor):
                 bad(where, f"{arm}: anchor {t.anchor} needs 3 values in [-1, 1]")
-            if any(t.anchor) and t.frame != "object":
-                bad(where, f"{arm}: anchor needs frame 'object', not '{t.frame}'")
+            if any(t.anchor) and t.frame not in ("object", "start_object"):
+                bad(where, f"{arm}: anchor needs frame 'object' or 'start_object', "
+                           f"not '{t.frame}'")
             if t.hand and t.hand not in HAND_POSTURES:
                 bad(where, f"{arm}: unknown hand posture '{t.hand}' "
                            f"(one of {sorted(HAND_POSTURES)})")
@@ -84,9 +85,16 @@ def validate_skill(s: Skill) -> Skill:
                 bad(where, f"{arm}: wrench needs 6 values")
             if t.hand_deg and len(t.hand_deg) != 7:
                 bad(where, f"{arm}: hand_deg needs 7 joint angles")
-        if ph.guard is not None and (ph.guard.arm not in ("left", "right")
-                                     or ph.guard.axis not in (0, 1, 2)):
+        g = ph.guard
+        if g is not None and g.signal not in GUARD_SIGNALS:
+            bad(where, f"unknown guard signal '{g.signal}' (one of {list(GUARD_SIGNALS)})")
+        if g is not None and g.signal == "force" and (g.arm not in ("left", "right")
+                                                      or g.axis not in (0, 1, 2)):
             bad(where, "guard needs arm left/right and axis 0, 1 or 2")
+        if g is not None and g.signal == "tilt" and any(
+                v is not None and not 0.0 <= v <= 180.0 for v in (g.above, g.below)):
+            bad(where, f"tilt guard thresholds are degrees in [0, 180], got "
+                       f"above={g.above} below={g.below}")
     return s
 
 

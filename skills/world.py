@@ -55,7 +55,8 @@ class World:
                        if station.HasOutputPort(f"{role}.visible_pose")]
         for source, sink, size in (("object.visible_pose", "object_pose", 4),
                                    ("item.visible_pose", "item_pose", 4),
-                                   ("object.visible_size", "object_size", 3)):
+                                   ("object.visible_size", "object_size", 3),
+                                   ("object.visible_tilt", "object_tilt", 1)):
             if station.HasOutputPort(source):
                 builder.Connect(station.GetOutputPort(source), driver.GetInputPort(sink))
             else:

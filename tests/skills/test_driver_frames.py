@@ -69,3 +69,21 @@ def test_anchor_shifts_the_object_frame_to_the_outline(yaw):
         np.testing.assert_allclose(X.rotation().matrix()[:, 2], [0, 0, -1], atol=1e-12)
     # books of either outline: the +y edge is at half the extent the frame sees along y
     assert half[1] == pytest.approx(0.12 if yaw < 45 else 0.08)
+
+
+@pytest.mark.parametrize("yaw", [0.0, 95.0])
+def test_anchor_in_start_object_adds_half_extents_to_the_offset(yaw):
+    """start_object with anchor [0, 0.5, 0]: the offset grows by a quarter of the outline's
+    extent along the object frame's y (whichever body axis that is)."""
+    driver = SkillDriver(["right"], np.full(6, 100.0))
+    m = driver.idle_memory({"right": pose_to_vector(START)})
+    m.object = np.array([0.58, 0.0, 0.75, np.deg2rad(yaw)])
+    m.object_size = outline_in_object_frame([0.16, 0.24, 0.03], m.object[3])
+    a = robot_aligned_yaw(np.deg2rad(yaw))
+    ey = np.array([-np.sin(a), np.cos(a), 0])
+    X = vector_to_pose(driver._goal(
+        ArmTarget(xyz=[0, 0.01, 0.02], anchor=[0, 0.5, 0], frame="start_object"), m, "right"))
+    extent_y = 0.24 if yaw < 45 else 0.16
+    np.testing.assert_allclose(X.translation(), START.translation() + (0.01 + extent_y / 4) * ey
+                               + [0, 0, 0.02], atol=1e-12)
+    assert X.rotation().IsNearlyEqualTo(START.rotation(), 1e-12)

@@ -28,6 +28,8 @@ def test_unknown_skill_lists_known():
     ("name: a\nphases:\n- {duration: -1}\n", "duration -1"),
     ("name: a\nphasez: []\n", "phasez"),
     ("kind: sensing\n", "no 'name'"),
+    ("name: a\nphases:\n- {guard: {signal: smell}}\n", "unknown guard signal 'smell'"),
+    ("name: a\nphases:\n- {guard: {signal: tilt, above: 200}}\n", "tilt guard thresholds"),
 ])
 def test_bad_skill_yaml(tmp_path, text, msg):
     path = tmp_path / "bad.yaml"

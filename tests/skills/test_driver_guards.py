@@ -1,0 +1,49 @@
+"""SkillDriver guards on their own (fixed inputs, no plant): force and camera-tilt signals."""
+
+import numpy as np
+import pytest
+from pydrake.math import RigidTransform, RollPitchYaw
+from pydrake.systems.analysis import Simulator
+
+from diagrams.pose import pose_to_vector
+from skills.driver import SkillDriver
+from skills.phases import ArmTarget, Guard, Phase, Program
+
+START = pose_to_vector(RigidTransform(RollPitchYaw(0, np.pi, 0), [0.5, -0.2, 0.9]))
+
+
+def run(guard: Guard, tilt_deg: float, force_z: float = 0.0, seconds: float = 0.3):
+    """Run a 1 s phase with ``guard`` then a hold; return the memory after ``seconds``."""
+    driver = SkillDriver(["right"], np.full(6, 100.0))
+    sim = Simulator(driver)
+    ctx = sim.get_mutable_context()
+    driver.GetInputPort("right_arm.ee_pose").FixValue(ctx, START)
+    driver.GetInputPort("right_arm.wrench").FixValue(ctx, [0, 0, 0, 0, 0, force_z])
+    driver.GetInputPort("object_pose").FixValue(ctx, [0.58, 0, 0.75, 0])
+    driver.GetInputPort("item_pose").FixValue(ctx, np.zeros(4))
+    driver.GetInputPort("object_size").FixValue(ctx, [0.17, 0.24, 0.03])
+    driver.GetInputPort("object_tilt").FixValue(ctx, [tilt_deg])
+    m = driver.idle_memory({"right": START})
+    ctx.get_mutable_abstract_state(0).set_value(m)
+    driver.start(ctx, Program([
+        Phase("push", 1.0, {"right": ArmTarget(xyz=[0.1, 0, 0], frame="start")}, guard=guard),
+        Phase("after", 1.0, {"right": ArmTarget(hold=True)})]))
+    sim.AdvanceTo(seconds)
+    return driver.memory(ctx)
+
+
+@pytest.mark.parametrize("tilt, fires", [(89.5, True), (70.0, False)])
+def test_tilt_guard_ends_the_phase_when_the_camera_sees_the_slant(tilt, fires):
+    m = run(Guard(signal="tilt", above=88.0), tilt)
+    names = [n for n, _ in m.events]
+    assert ("guard:push" in names) is fires
+    assert m.phase == (1 if fires else 0)
+    if fires:  # a tilt guard stops the motion where its target got to; no arm is re-synced
+        assert m.cmd["right"].pose[4] < START[4] + 0.01
+
+
+def test_tilt_guard_ignores_the_wrist_and_force_guard_ignores_the_camera():
+    assert run(Guard(signal="tilt", below=10.0), 45.0, force_z=50.0).phase == 0
+    # the wrench is in the (pointing-down) hand's frame: +50 N along its z is -50 N in world z
+    m = run(Guard(arm="right", axis=2, below=-5.0), 0.0, force_z=50.0)
+    assert m.phase == 1 and "guard:push" in [n for n, _ in m.events]
