@@ -1,6 +1,7 @@
 # The handover grasp (paper Fig. 6): a second grasp-producing skill that works whatever edge
-# faces the robot; it takes the book by that edge, so how the book is held depends on the state.
-# Its skill (skills/library/handover_grasp.yaml) is not built yet: --robot fake plays it.
+# faces the robot (skills/library/handover_grasp.yaml). It stands the book on the edge that
+# faces the robot and the right hand takes it by the opposite one, so how the book is held
+# depends on the state: by the spine only in state open.
 name: handover_grasp
 description: >-
   Grasp a randomised book by whichever edge faces the robot and pass it to the right hand.
@@ -39,7 +40,7 @@ reward:
 learning: {alpha: 15.0, cv_folds: 5, h_init: 200.0, gamma: 0.0, reward_success: 1000.0,
            reward_failure: -30.0, threshold: 0.9, window: 20}
 # The physics-free stand-in (--robot fake): the grasp works from every state and holds the
-# book by the edge that faced the robot.
+# book by the edge that faced away from the robot.
 fake:
   transitions:
     rotate_90: {binding: top, top: open, open: bottom, bottom: binding}
@@ -49,4 +50,4 @@ fake:
   sensing: {slide: [0, 1, 2, 3], poke: [0, 1, 0, 1], press: [0, 0, 0, 0]}
   success_states: [binding, top, open, bottom]
   failure: 0.05
-  grips: {binding: spine, top: head, open: fore_edge, bottom: tail}
+  grips: {binding: fore_edge, top: tail, open: spine, bottom: head}

@@ -8,6 +8,7 @@ import pytest
 
 from robotplay.cli import main
 from robotplay.store import ExperimentStore
+from tasks import load_task
 
 ARGS = ["--robot", "fake", "--samples-per-state", "5", "--rollouts", "60", "--seed", "2",
         "--quiet", "--no-record"]
@@ -34,11 +35,20 @@ def test_grasps_are_learned_first_and_join_the_placements(tree):
         assert (tree / name / "experiment.sqlite").is_file()
     assert doc["tasks"]["book_grasp"]["learned"] and doc["tasks"]["handover_grasp"]["learned"]
     lean = doc["tasks"]["lean_against_wall"]
-    # only the tabletop grasp holds the book by its binding: lean learns it in every state
-    assert set(lean["learned_mapping"].values()) == {"book_grasp"}
+    # The tabletop grasp holds the book by its binding from every state; the handover grasp
+    # by the edge that faces away after its own preparation (the binding only where that
+    # ends in state open). Lean learns the tabletop grasp where the handover's learned
+    # pathway does not hold by the spine, and succeeds more often with it.
+    mapping = lean["learned_mapping"]
+    spine = handover_holds_by_the_spine(doc)
+    assert set(mapping) - spine  # (some state where only the tabletop grasp serves)
     for probs in lean["probabilities"].values():
         assert set(probs) == {"book_grasp", "handover_grasp"}  # the gate: grasps only
-        assert probs["book_grasp"] > probs["handover_grasp"]
+    with ExperimentStore.open(tree / "lean_against_wall") as store:
+        recs = store.rollouts()
+    rate = {g: np.mean([r.success for r in recs if r.preparatory == g])
+            for g in ("book_grasp", "handover_grasp")}
+    assert rate["book_grasp"] > rate["handover_grasp"]
     drop = doc["tasks"]["drop_into_box"]
     assert drop["success_last_20"] >= 0.8  # either grasp serves
 
@@ -69,12 +79,31 @@ def test_running_again_reuses_finished_tasks(tree):
         assert ExperimentStore.open(tree / n).n_rollouts() == k
 
 
+def handover_holds_by_the_spine(doc: dict) -> set[str]:
+    """States from which the fake handover grasp's learned pathway holds the book by the spine
+    (its preparation, by the task's fake transitions, ends in state open)."""
+    task = load_task("handover_grasp")
+    moves = task.fake.transitions
+    prep = doc["tasks"]["handover_grasp"]["learned_mapping"]
+    return {s for s, p in prep.items() if moves.get(p, {}).get(s, s) == "open"}
+
+
 def test_execute_a_placement_runs_its_learned_grasp(tree, capsys):
-    assert main(["execute", "--model", str(tree / "lean_against_wall"), "--state", "open",
-                 "--seed", "3", "--greedy", "--json"]) == 0
-    doc = json.loads(capsys.readouterr().out)
-    assert doc["preparatory"] == "book_grasp" and doc["success"]
-    assert doc["true_state_after_prep"] == "binding"  # the grasp's own preparation
+    """Greedy execution follows the learned tree: the grasp its predicted state maps to; the
+    tabletop grasp's own preparation turns the binding to the robot and the lean succeeds."""
+    doc = json.loads((tree / "hierarchy.json").read_text())
+    mapping = doc["tasks"]["lean_against_wall"]["learned_mapping"]
+    tabletop = []
+    for state in ("open", "top", "bottom", "binding"):
+        assert main(["execute", "--model", str(tree / "lean_against_wall"), "--state", state,
+                     "--seed", "3", "--greedy", "--json"]) == 0
+        run = json.loads(capsys.readouterr().out)
+        assert run["preparatory"] == mapping[run["predicted_state"]]
+        if run["preparatory"] == "book_grasp":
+            tabletop.append(run)
+    assert tabletop
+    for run in tabletop:
+        assert run["success"] and run["true_state_after_prep"] == "binding"
 
 
 def test_a_new_task_can_start_with_another_sessions_database(tree, tmp_path, capsys):
