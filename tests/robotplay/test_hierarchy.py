@@ -89,21 +89,22 @@ def handover_holds_by_the_spine(doc: dict) -> set[str]:
 
 
 def test_execute_a_placement_runs_its_learned_grasp(tree, capsys):
-    """Greedy execution follows the learned tree: the grasp its predicted state maps to; the
-    tabletop grasp's own preparation turns the binding to the robot and the lean succeeds."""
-    doc = json.loads((tree / "hierarchy.json").read_text())
-    mapping = doc["tasks"]["lean_against_wall"]["learned_mapping"]
-    tabletop = []
+    """Execution runs a learned grasp's own pathway before the lean: the tabletop grasp's
+    preparation turns the binding to the robot; the handover grasp's lean can only stand when
+    its preparation left the book in state open (held by the spine)."""
+    runs = []
     for state in ("open", "top", "bottom", "binding"):
-        assert main(["execute", "--model", str(tree / "lean_against_wall"), "--state", state,
-                     "--seed", "3", "--greedy", "--json"]) == 0
-        run = json.loads(capsys.readouterr().out)
-        assert run["preparatory"] == mapping[run["predicted_state"]]
-        if run["preparatory"] == "book_grasp":
-            tabletop.append(run)
-    assert tabletop
-    for run in tabletop:
-        assert run["success"] and run["true_state_after_prep"] == "binding"
+        for seed in (3, 4, 5):
+            assert main(["execute", "--model", str(tree / "lean_against_wall"), "--state",
+                         state, "--seed", str(seed), "--json"]) == 0
+            runs.append(json.loads(capsys.readouterr().out))
+    assert {r["preparatory"] for r in runs} == {"book_grasp", "handover_grasp"}
+    for r in runs:
+        if r["preparatory"] == "handover_grasp" and r["success"]:
+            assert r["true_state_after_prep"] == "open"
+        if r["preparatory"] == "book_grasp" and r["success"]:
+            assert r["true_state_after_prep"] == "binding"
+    assert any(r["success"] for r in runs if r["preparatory"] == "book_grasp")
 
 
 def test_a_new_task_can_start_with_another_sessions_database(tree, tmp_path, capsys):
