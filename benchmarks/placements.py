@@ -1,8 +1,10 @@
-"""book_grasp, then a placement skill (drop_into_box, lean_against_wall), on randomised books.
+"""A grasp, then a placement skill (drop_into_box, lean_against_wall), on randomised books.
 
-For each book (seeded draw from the book_grasp task, state ``binding``): build the World on
+For each book (seeded draw from the grasp's task; state ``binding`` for the tabletop grasp
+``book_grasp``, the states in turn for ``--grasp handover_grasp``, which works from any state
+and holds the book by the edge that faced away): build the World on
 the scene ``bimanual_table_placements`` (the table scene plus the welded wall board and open
-bin), run ``book_grasp``; if its force-measured reward says the book is held, run the placement
+bin), run the grasp; if its force-measured reward says the book is held, run the placement
 skill(s). With ``--skill both`` the state after the grasp is cloned and each placement starts
 from the same grasp. Trials whose grasp failed are counted and skipped.
 
@@ -27,6 +29,7 @@ program.
 
 Run (one simulation process; the JSON holds the exact command and commit):
     .venv/bin/python benchmarks/placements.py --skill both --n 10 --seed 7
+    .venv/bin/python benchmarks/placements.py --skill both --grasp handover_grasp --n 8
 """
 
 import argparse
@@ -46,6 +49,7 @@ sys.path.insert(0, str(_HERE.parent))
 OUT = _HERE / "results"
 SCENE = "bimanual_table_placements"
 SKILLS = ("drop_into_box", "lean_against_wall")
+GRASPS = ("book_grasp", "handover_grasp")
 # The phase at whose end the hand has let go of the book.
 RELEASE_PHASE = {"drop_into_box": "release", "lean_against_wall": "release_fingers"}
 # Furniture geometry (models/objects/bin.sdf, wall.sdf), in the bodies' frames.
@@ -162,7 +166,7 @@ def run_placement(world, name: str) -> dict:
     return r
 
 
-def trial(task, seed_seq, names) -> dict:
+def trial(task, seed_seq, names, state: str = "binding") -> dict:
     from skills.library import get_skill
     from skills.sampling import draw_object, placed_scenario
     from skills.world import World
@@ -173,10 +177,10 @@ def trial(task, seed_seq, names) -> dict:
     out = {"book": {"width": round(p.width, 4), "length": round(p.length, 4),
                     "thickness": round(p.thickness, 4), "mass": round(p.mass, 3),
                     "dx": round(draw.dx, 4), "dy": round(draw.dy, 4),
-                    "dyaw_deg": round(draw.dyaw_deg, 2)}}
+                    "dyaw_deg": round(draw.dyaw_deg, 2)}, "state": state}
     wall0 = time.perf_counter()
-    world = World(placed_scenario(scenario(), task, draw, "binding"), p)
-    g = get_skill("book_grasp").run(world)
+    world = World(placed_scenario(scenario(), task, draw, state), p)
+    g = get_skill(task.complex_skill).run(world)
     rep = held_reward(g.log, task.reward.held) if g.log else None
     out["grasp"] = {"success": bool(rep and rep.success and g.healthy),
                     "reason": (rep.reason if rep else "no log") if g.healthy else g.reason,
@@ -219,20 +223,23 @@ def main(argv=None) -> dict:
     ap.add_argument("--skill", default="both", choices=[*SKILLS, "both"])
     ap.add_argument("--n", type=int, default=10, help="books")
     ap.add_argument("--seed", type=int, default=7)
+    ap.add_argument("--grasp", default="book_grasp", choices=GRASPS)
     ap.add_argument("--out-dir", default=str(OUT))
     a = ap.parse_args(argv)
     names = list(SKILLS) if a.skill == "both" else [a.skill]
-    task = load_task("book_grasp")
+    task = load_task(a.grasp)
+    states = ["binding"] if a.grasp == "book_grasp" else list(task.state_names)
     seeds = np.random.SeedSequence(a.seed).spawn(a.n)
     commit = git_commit()  # of the code that runs (read before any later edit)
     t0 = time.perf_counter()
     trials = []
     for j, ss in enumerate(seeds):
-        r = trial(task, ss, names)
+        r = trial(task, ss, names, states[j % len(states)])
         r["trial"] = j
         trials.append(r)
         b = r["book"]
-        head = (f"[{j:2d}] w {b['width']:.3f} t {b['thickness']:.3f} m {b['mass']:.2f} "
+        head = (f"[{j:2d}] {r['state']:8s} w {b['width']:.3f} t {b['thickness']:.3f} "
+                f"m {b['mass']:.2f} "
                 f"grasp {'OK  ' if r['grasp']['success'] else 'fail'}")
         if not r["grasp"]["success"]:
             print(f"{head} ({r['grasp']['reason']}): skipped", flush=True)
@@ -255,12 +262,15 @@ def main(argv=None) -> dict:
                    "success_rate": round(float(np.mean(ok)), 3) if ok else None,
                    "measured_successes": int(sum(measured)),
                    "agree": int(sum(a == b for a, b in zip(ok, measured, strict=True)))}
-        res = {"command": command, "commit": commit, "skill": n, "scene": SCENE,
+        res = {"command": command, "commit": commit, "skill": n, "grasp": a.grasp,
+               "scene": SCENE,
                "seed": a.seed, "summary": summary,
                "wall_seconds": round(time.perf_counter() - t0, 1),
-               "trials": [{"trial": t["trial"], "book": t["book"], "grasp": t["grasp"],
+               "trials": [{"trial": t["trial"], "book": t["book"], "state": t["state"],
+                           "grasp": t["grasp"],
                            **({n: t[n]} if n in t else {})} for t in trials]}
-        out = Path(a.out_dir) / f"placements_{n}.json"
+        suffix = "" if a.grasp == "book_grasp" else f"_{a.grasp}"
+        out = Path(a.out_dir) / f"placements_{n}{suffix}.json"
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(json.dumps(res, indent=1) + "\n")
         print(n, json.dumps(summary), "->", out)
