@@ -1,9 +1,42 @@
+# handover_grasp: a second grasp that works whatever edge faces the robot (paper Fig. 6). The
+# book is squeezed between one fingertip of each hand, lifted so that it hangs, stood up on the
+# edge that faced the robot, and handed over to a right-hand pinch of its top edge, the edge
+# that faced away. Which edge the right hand ends up holding therefore depends on the state:
+# the binding only in state open (tabletop grasp: always the binding).
+# Only the camera (object frame, outline, the face's tilt) and measured forces are used; never
+# which edge is which.
+#
+#  1. squeeze + hang (as flip): left finger 3 and right finger 1 straight, the other fingers
+#     bent back; the tips squeeze the book's left and right edges (object frame +-y, 14 N of
+#     force control, zero y stiffness) 1.5 cm from the far edge (anchor on the camera's
+#     outline). Lifting 0.27 m makes the book hang from the line through the tips: its centre
+#     of mass swings below it, the robot-facing edge down; the tips' friction holds it 65-90 deg
+#     from level (steeper for the head/tail, whose extent along x is the length).
+#  2. set down + stand up: lower until the left wrist no longer carries the book (guard); the
+#     book stands on its robot-facing edge, leaning away. Both tips move towards the robot,
+#     still squeezing, until the camera sees the face vertical (tilt guard, 89 deg): the book
+#     turns about its bottom edge.
+#  3. hand-off: the right tip becomes a spring at its measured pose (2 mm preload) and the left
+#     squeezes with only 1 N, so that when the right tip backs off (slowly, 2 cm) the left's
+#     push does not slide the standing book along the table; the left then holds it with a
+#     1 mm spring. Larger left forces slid the book off; without a hold it falls.
+#  4. pinch from above (as book_grasp's last step): the right hand goes up, over the book's
+#     top relative to where its tip was (the top is just above the tips), 0.4 of the outline's
+#     half extent towards its own side of the centre (clear of the left hand), comes down with
+#     its thumb until it touches the top (guard), straddles it and closes: fingers on the
+#     robot-side cover, thumb on the far one. The left tip lets go and parks; the right lifts 6 cm and
+#     holds (logged).
+# Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
+# Known failures (benchmarks/grasp.py --task handover_grasp): the squeeze slips round the
+# rounded spine when a long edge lands first (state top: the spine is under the right tip), and
+# a book standing on its spine (state binding) tips over during the hand-off.
 name: handover_grasp
 kind: complex
 description: squeeze near the far edge, lift so the book hangs, set it down on its near edge, right hand pinches the top, left lets go
 requires_grasp: false
 produces_grasp: true
 phases:
+# ---- 1. squeeze near the far edge and lift: the book hangs from the tips ------------------------
 - name: approach
   duration: 1.2
   arms:
@@ -29,6 +62,7 @@ phases:
   arms:
     left: {hold: true}
     right: {hold: true}
+# ---- 2. set it down on its robot-facing edge, stand it up (camera tilt guard) -------------------
 - name: set_down
   duration: 3.0
   arms:
@@ -51,6 +85,7 @@ phases:
   arms:
     left: {hold: true}
     right: {hold: true}
+# ---- 3. hand-off: the right tip lets go, the left tip holds the standing book -------------------
 - name: resync_r
   duration: 0.1
   arms:
@@ -78,6 +113,7 @@ phases:
   arms:
     left: {frame: start_object, xyz: [0, -0.001, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
     right: {hold: true}
+# ---- 4. the right hand pinches the top edge from above; the left lets go ---------------------------
 - name: right_out
   duration: 0.5
   arms:
