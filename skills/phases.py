@@ -41,8 +41,10 @@ class ArmTarget:
     frame: str = "object"
     # Frame ``object``: shift the frame's origin by these multiples of the camera outline's
     # half extents along the object axes, e.g. [0, 1, 0]: the middle of the edge on the object
-    # frame's +y side; [-1, 0, 1]: the top of the robot-facing edge. Frame ``start_object``:
-    # add them to the offset (e.g. [0, 1, 0]: one half length further along +y).
+    # frame's +y side; [-1, 0, 2]: the top of the robot-facing edge (the frame's origin is the
+    # object's body origin, for the book the centre of its bottom face; entries in [-2, 2]).
+    # Frame ``start_object``: add them to the offset (e.g. [0, 1, 0]: half the extent along
+    # +y further).
     anchor: list[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])
     # [rot x3 (N·m/rad), trans x3 (N/m)], world axes; empty: keep the previous phase's.
     stiffness: list[float] = dc.field(default_factory=list)

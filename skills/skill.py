@@ -69,8 +69,8 @@ def validate_skill(s: Skill) -> Skill:
                 bad(where, f"unknown arm '{arm}'")
             if t.frame not in FRAMES:
                 bad(where, f"{arm}: unknown frame '{t.frame}' (one of {list(FRAMES)})")
-            if len(t.anchor) != 3 or any(abs(a) > 1.0 for a in t.anchor):
-                bad(where, f"{arm}: anchor {t.anchor} needs 3 values in [-1, 1]")
+            if len(t.anchor) != 3 or any(abs(a) > 2.0 for a in t.anchor):
+                bad(where, f"{arm}: anchor {t.anchor} needs 3 values in [-2, 2]")
             if any(t.anchor) and t.frame not in ("object", "start_object"):
                 bad(where, f"{arm}: anchor needs frame 'object' or 'start_object', "
                            f"not '{t.frame}'")

@@ -51,8 +51,9 @@ def test_outline_extents_follow_the_object_frame(camera_yaw_deg, swapped):
 
 @pytest.mark.parametrize("yaw", [0.0, 10.0, 95.0])
 def test_anchor_shifts_the_object_frame_to_the_outline(yaw):
-    """anchor [0, 1, 0] puts the origin at the middle of the +y edge; [-1, 0, 1] on top of
-    the robot-facing edge; offsets and orientation are then those of the object frame."""
+    """anchor [0, 1, 0] puts the origin at the middle of the +y edge; [-1, 0, 2] on top of
+    the robot-facing edge (the frame's origin is on the bottom face); offsets and orientation
+    are then those of the object frame."""
     driver = SkillDriver(["right"], np.full(6, 100.0))
     m = driver.idle_memory({"right": pose_to_vector(START)})
     m.object = np.array([0.58, 0.0, 0.75, np.deg2rad(yaw)])
@@ -62,7 +63,7 @@ def test_anchor_shifts_the_object_frame_to_the_outline(yaw):
     half = 0.5 * m.object_size
     for anchor, xyz, expected in [
         ([0, 1, 0], [0, 0.02, 0.05], [0.58, 0, 0.75] + (half[1] + 0.02) * ey + [0, 0, 0.05]),
-        ([-1, 0, 1], [0, 0, 0], [0.58, 0, 0.75] - half[0] * ex + [0, 0, half[2]]),
+        ([-1, 0, 2], [0, 0, 0], [0.58, 0, 0.75] - half[0] * ex + [0, 0, 2 * half[2]]),
     ]:
         X = vector_to_pose(driver._goal(ArmTarget(xyz=xyz, anchor=anchor), m, "right"))
         np.testing.assert_allclose(X.translation(), expected, atol=1e-12)

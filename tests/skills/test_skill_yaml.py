@@ -55,7 +55,7 @@ def test_user_skill_round_trip(tmp_path):
 
 
 @pytest.mark.parametrize("target, why", [
-    ({"xyz": [0, 0, 0], "anchor": [0, 2, 0]}, "anchor"),
+    ({"xyz": [0, 0, 0], "anchor": [0, 2.5, 0]}, "anchor"),
     ({"xyz": [0, 0, 0], "anchor": [0, 1]}, "anchor"),
     ({"xyz": [0, 0, 0], "frame": "start", "anchor": [0, 1, 0]}, "anchor needs frame 'object'"),
 ])
