@@ -27,7 +27,6 @@ Gaussian Gram matrix is computed (and MPRGP run) in single precision.
 
 from __future__ import annotations
 
-import numbers
 import warnings
 from collections.abc import Sequence
 
@@ -46,18 +45,23 @@ from estimation.mmr_dual import (
     solve_dual_newton,
     solve_dual_smo,
 )
-from estimation.mmr_kernels import (
+from estimation.mmr_inputs import (
+    KERNELS,
+    NORMALIZATIONS,
+    SOLVERS,
     View,
-    dot_kernel,
-    lift_rows,
-    normalise_rows,
-    output_codes,
+    check_hyper_parameters,
+    kernel_per_view,
+    normalised_view,
+    validate_training_data,
     view_indices,
+    view_statistics,
 )
+from estimation.mmr_kernels import dot_kernel, output_codes
 
-KERNELS = ("linear", "gaussian", "polynomial")
-SOLVERS = ("auto", "smo", "mprgp", "lbfgsb", "newton", "cd")
-NORMALIZATIONS = ("lift", "scale", "sphere", "none")
+__all__ = ["AUTO_MPRGP_BELOW", "KERNELS", "NORMALIZATIONS", "SOLVERS", "MMRClassifier",
+           "auto_mprgp_threshold"]
+
 # solver="auto": MPRGP when the dual matrix is close to diagonal (RMS off-diagonal row norm
 # below a threshold; it then converges in a few dozen matrix-vector products), SMO otherwise.
 # The threshold grows with the sample count n, from 0.8 (n <= 160: MPRGP's per-iteration
@@ -146,39 +150,6 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         self.lift = lift
 
     # -- helpers -------------------------------------------------------------------------
-    def _kernels(self, n_views: int) -> list[str]:
-        names = [self.kernel] * n_views if isinstance(self.kernel, str) else list(self.kernel)
-        if len(names) != n_views:
-            raise ValueError(f"got {len(names)} kernels for {n_views} views")
-        for k in names:
-            if k not in KERNELS:
-                raise ValueError(f"unknown kernel {k!r}; expected one of {KERNELS}")
-        return names
-
-    def _check_params(self) -> None:
-        if not (np.isscalar(self.C) and self.C > 0):
-            raise ValueError(f"C must be a positive number, got {self.C!r}")
-        if not (np.isscalar(self.sigma) and self.sigma > 0):
-            raise ValueError(f"sigma must be a positive number, got {self.sigma!r}")
-        if int(self.degree) != self.degree or self.degree < 1:
-            raise ValueError(f"degree must be a positive integer, got {self.degree!r}")
-        if not (np.isscalar(self.coef0) and self.coef0 >= 0):
-            raise ValueError(f"coef0 must be a non-negative number, got {self.coef0!r}")
-        if not isinstance(self.normalize, str) or self.normalize not in NORMALIZATIONS:
-            raise ValueError(f"normalize must be one of {NORMALIZATIONS}, got "
-                             f"{self.normalize!r}")
-        if not (isinstance(self.lift, numbers.Real) and np.isfinite(self.lift)
-                and self.lift > 0):
-            raise ValueError(f"lift must be a positive finite number, got {self.lift!r}")
-        if self.solver not in SOLVERS:
-            raise ValueError(f"unknown solver {self.solver!r}; expected one of {SOLVERS}")
-        if not (np.isscalar(self.tol) and self.tol > 0):
-            raise ValueError(f"tol must be positive, got {self.tol!r}")
-        if self.max_iter is not None and (int(self.max_iter) != self.max_iter
-                                          or self.max_iter < 1):
-            raise ValueError(f"max_iter must be None or a positive integer, got "
-                             f"{self.max_iter!r}")
-
     def _set_statistics(self, X: np.ndarray, y) -> np.ndarray:
         """Everything fit() derives from (X, y) before solving: classes, views, centring and
         scaling, output codes. Returns the class index of every sample."""
@@ -189,43 +160,21 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
             raise ValueError(f"MMRClassifier needs at least 2 classes; got 1 class "
                              f"({self.classes_[0]!r})")
         self.view_indices_ = view_indices(self.views, X.shape[1])
-        self.kernels_ = self._kernels(len(self.view_indices_))
-        whole = np.arange(X.shape[1])
-        self._whole_views = [idx.size == whole.size and bool(np.all(idx == whole))
-                             for idx in self.view_indices_]
-        self.view_means_ = [self._columns(X, k).mean(axis=0)
-                            for k in range(len(self.view_indices_))]
-        scales = []
-        for k, mean in enumerate(self.view_means_):
-            s = 1.0
-            if self.normalize in ("scale", "lift"):
-                Z = self._columns(X, k) - mean
-                s = float(np.sqrt(np.einsum("ij,ij->", Z, Z) / Z.shape[0]))
-                s = s if s > 1e-12 else 1.0
-            scales.append(s)
-        self.view_scales_ = np.asarray(scales)
+        self.kernels_ = kernel_per_view(self.kernel, len(self.view_indices_))
+        self.view_means_, self.view_scales_ = view_statistics(X, self.view_indices_,
+                                                              self.normalize)
         freq = np.bincount(y_idx, minlength=self.classes_.size) / y_idx.size
         self.output_codes_ = output_codes(self.classes_.size, freq)
         return y_idx
-
-    def _columns(self, X: np.ndarray, k: int) -> np.ndarray:
-        """The columns of view k (X itself when the view is every column, in order)."""
-        return X if self._whole_views[k] else X[:, self.view_indices_[k]]
 
     def _prepare(self, X: np.ndarray) -> tuple[np.ndarray | None, list[np.ndarray]]:
         """Centred, normalised views: (the Gaussian views side by side, or None; the other
         views, in order). A product of Gaussian kernels with one sigma is the Gaussian kernel
         of the concatenated views."""
         gauss, other = [], []
-        for k, (name, mean, s) in enumerate(zip(self.kernels_, self.view_means_,
-                                                self.view_scales_, strict=True)):
-            Z = self._columns(X, k) - mean
-            if self.normalize == "sphere":
-                Z = normalise_rows(Z)
-            elif self.normalize == "scale":
-                Z = Z / s
-            elif self.normalize == "lift":
-                Z = lift_rows(Z / s, float(self.lift))
+        for name, idx, mean, s in zip(self.kernels_, self.view_indices_, self.view_means_,
+                                      self.view_scales_, strict=True):
+            Z = normalised_view(X, idx, mean, float(s), self.normalize, float(self.lift))
             (gauss if name == "gaussian" else other).append(Z)
         G = None
         if gauss:
@@ -351,26 +300,11 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         self._score_weights = (alpha[self.support_, None] * phi[self.support_]) \
             @ self.output_codes_.T
 
-    def _validate_fit_data(self, X, y) -> tuple[np.ndarray, np.ndarray]:
-        """validate_data(self, X, y, dtype=float64), with a fast path for what it would
-        pass through unchanged (finite float64 2-D array, 1-D labels of the same length:
-        only the fitted feature count is recorded); anything else goes through
-        validate_data, which converts it or raises its usual errors."""
-        if (type(X) is np.ndarray and X.dtype == np.float64 and X.ndim == 2
-                and X.shape[0] >= 2 and X.shape[1] >= 1 and type(y) is np.ndarray
-                and y.ndim == 1 and y.shape[0] == X.shape[0] and y.dtype.kind in "biuf"
-                and np.isfinite(X).all() and (y.dtype.kind != "f" or np.isfinite(y).all())):
-            self.n_features_in_ = X.shape[1]
-            if hasattr(self, "feature_names_in_"):
-                del self.feature_names_in_
-            return X, y
-        return validate_data(self, X, y, dtype=np.float64)
-
     # -- scikit-learn API ----------------------------------------------------------------
     def fit(self, X, y) -> MMRClassifier:
         """Fit the dual variables on training data X (n_samples, n_features), labels y."""
-        self._check_params()
-        X, y = self._validate_fit_data(X, y)
+        check_hyper_parameters(self)
+        X, y = validate_training_data(self, X, y)
         y_idx = self._set_statistics(X, y)
         views = self._prepare(X)
         n = X.shape[0]
@@ -435,7 +369,7 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         match X or lies outside [0, C].
         """
         clf = cls(**params)
-        clf._check_params()
+        check_hyper_parameters(clf)
         X, y = validate_data(clf, X, y, dtype=np.float64)
         alpha = np.asarray(alpha, dtype=np.float64)
         if alpha.shape != (X.shape[0],):
