@@ -57,7 +57,7 @@ from estimation.mmr_inputs import (
     view_indices,
     view_statistics,
 )
-from estimation.mmr_kernels import dot_kernel, output_codes
+from estimation.mmr_kernels import dot_kernel, output_codes, output_kernel
 
 __all__ = ["AUTO_MPRGP_BELOW", "KERNELS", "NORMALIZATIONS", "SOLVERS", "MMRClassifier",
            "auto_mprgp_threshold"]
@@ -215,7 +215,7 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         when it is computed so (lifted Gaussian views, tol >= SINGLE_PRECISION_TOL)."""
         G, other = views
         n = y_idx.shape[0]
-        KY = self.output_codes_ @ self.output_codes_.T
+        KY = output_kernel(self.output_codes_)
         if signs is not None:
             KY = KY * np.outer(signs, signs)
         lifted = G is not None and self.normalize == "lift"
@@ -243,17 +243,22 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
             right = np.hstack([Gs, one, -hsq[:, None]])
         names = [k for k in self.kernels_ if k != "gaussian"]
 
-        def block(r, c) -> np.ndarray:
+        def block(r, c, dest: np.ndarray | None = None) -> np.ndarray:
+            """Input kernel of rows r and c (written to ``dest`` if given)."""
             K = None
             if G is not None:
                 K = left[r] @ right[c].T
                 if not lifted:
                     np.minimum(K, 0.0, out=K)
-                np.exp(K, out=K)
+                K = np.exp(K, out=K if dest is None else dest)
             for name, v in zip(names, other, strict=True):
                 F = dot_kernel(name, v[r], v[c], int(self.degree), float(self.coef0),
                                 self.normalize == "sphere")
-                K = F if K is None else np.multiply(K, F, out=K)
+                if K is None and dest is not None:
+                    K = dest
+                    K[...] = F
+                else:
+                    K = F if K is None else np.multiply(K, F, out=K)
             return K
 
         if rows is not None:
@@ -261,19 +266,17 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         class_starts = np.flatnonzero(np.diff(y_idx)) + 1
         out = left.dtype if single and lifted and not pad else np.float64
         if n <= _SMALL:  # one product for the whole matrix; K_Y one number per class pair
-            K = block(slice(None), slice(None))
+            P = np.empty((n + 2, n + 2)) if pad else None
+            K = block(slice(None), slice(None), None if P is None else P[:n, :n])
             bounds = np.concatenate([[0], class_starts, [n]])
             for a0, a1 in zip(bounds[:-1], bounds[1:], strict=True):
                 for b0, b1 in zip(bounds[:-1], bounds[1:], strict=True):
                     if KY[y_idx[a0], y_idx[b0]] != 1.0:
                         K[a0:a1, b0:b1] *= KY[y_idx[a0], y_idx[b0]]
-            if not pad and K.dtype == out:
-                return K
-            P = np.empty((n + 2, n + 2) if pad else (n, n))
-            P[:n, :n] = K
-            if pad:
-                P[n:, :] = 0.0
-                P[:, n:] = 0.0
+            if P is None:
+                return K.astype(out, copy=False)
+            P[n:, :] = 0.0
+            P[:, n:] = 0.0
             return P
         P = np.empty((n + 2, n + 2) if pad else (n, n), dtype=out)
         starts = np.union1d(np.arange(0, n, _BLOCK), class_starts)
@@ -321,7 +324,8 @@ class MMRClassifier(ClassifierMixin, BaseEstimator):
         signs = np.array([1.0, -1.0]) if self.classes_.size == 2 else None
         labels = None if signs is None else signs[ys]
         if solver == "auto":  # judged on up to 64 evenly spaced rows of Q
-            rows = np.unique(np.linspace(0, n - 1, 64).astype(int))
+            # distinct: the step (n - 1) / 63 is >= 1
+            rows = np.arange(n) if n <= 64 else np.linspace(0, n - 1, 64).astype(np.intp)
             if n <= _SMALL:  # the whole matrix costs next to nothing: build it once
                 P = self._gram(sorted_views, ys, pad=True, signs=signs)
                 mass = off_diagonal_mass(P[rows, :n], rows)  # the signs do not change it

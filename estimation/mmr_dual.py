@@ -313,5 +313,6 @@ def _libsvm_fit(P: np.ndarray, y: np.ndarray, weight: np.ndarray, C: float, tol:
 
 def off_diagonal_mass(R: np.ndarray, rows: np.ndarray) -> float:
     """RMS of the off-diagonal L2 norms of the rows R = Q[rows] of Q."""
-    sq = np.einsum("ij,ij->i", R, R) - R[np.arange(rows.size), rows] ** 2
-    return float(np.sqrt(max(float(sq.mean()), 0.0)))
+    diag = R[np.arange(rows.size), rows]
+    sq = (float(np.vdot(R, R)) - float(diag @ diag)) / rows.size
+    return float(np.sqrt(max(sq, 0.0)))

@@ -1,5 +1,5 @@
 """Kernels and output codes of the MMR classifier (estimation.mmr): the linear and
-polynomial input kernels, the centred one-hot output codes."""
+polynomial input kernels, the centred one-hot output codes and their output kernel."""
 
 from __future__ import annotations
 
@@ -31,3 +31,14 @@ def output_codes(n_classes: int, frequencies: np.ndarray) -> np.ndarray:
     codes = np.eye(n_classes) - frequencies[None, :]
     return normalise_rows(codes)
 
+
+def output_kernel(codes: np.ndarray) -> np.ndarray:
+    """K_Y = codes codes^T of unit-norm output codes, with what is exact in theory made
+    exact: a diagonal of 1 and, for two classes (phi(1) = -phi(0)), -1 off it. (Rounded,
+    they differ from +-1 by an ulp, and the dual matrix's class blocks would be multiplied
+    by that factor for nothing.)"""
+    KY = codes @ codes.T
+    np.fill_diagonal(KY, 1.0)
+    if KY.shape[0] == 2:
+        KY[0, 1] = KY[1, 0] = -1.0
+    return KY
