@@ -274,6 +274,29 @@ def test_output_codes_are_centred_and_normalised_one_hot():
     np.testing.assert_allclose(clf.output_codes_, expected)
 
 
+def test_output_kernel_is_exact_where_the_theory_is():
+    from estimation.mmr_kernels import output_codes, output_kernel
+
+    # two classes: phi(1) = -phi(0), unit vectors, whatever the class frequencies
+    for freq in ([0.37, 0.63], [212 / 427, 215 / 427], [159 / 426, 267 / 426]):
+        KY = output_kernel(output_codes(2, np.array(freq)))
+        assert np.array_equal(KY, [[1.0, -1.0], [-1.0, 1.0]])
+    codes = output_codes(3, np.array([0.1, 0.3, 0.6]))
+    KY = output_kernel(codes)
+    assert np.all(np.diag(KY) == 1.0)
+    np.testing.assert_allclose(KY, codes @ codes.T, atol=1e-15)
+
+
+def test_a_view_of_every_column_is_the_input_itself():
+    from estimation.mmr_inputs import view_columns, view_indices
+
+    X = np.arange(12.0).reshape(3, 4)
+    assert view_columns(X, view_indices(None, 4)[0]) is X
+    assert view_columns(X, view_indices([slice(None)], 4)[0]) is X
+    np.testing.assert_array_equal(view_columns(X, np.array([3, 0])), X[:, [3, 0]])
+    np.testing.assert_array_equal(view_columns(X, np.array([0, 1, 3, 2])), X[:, [0, 1, 3, 2]])
+
+
 def test_decision_function_shapes_and_predict_consistency():
     X, y = make_blobs(n_samples=90, centers=3, random_state=0)
     labels = np.array(["binding", "open", "top"])[y]
