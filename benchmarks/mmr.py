@@ -75,7 +75,14 @@ MODELS = {
             # C = 30 was never chosen (160 outer folds of the 4-fold run) and C >= 3 rarely
             # differs from 3 (alpha stays below C); the accuracy peaks sharply in sigma
             # between 0.3 and 0.5 (0.4 best on the problems MMR trailed on), so sigma is
-            # resolved finely there.
+            # resolved finely there. For syn_200_10_1 (the one problem outside 2 points)
+            # these were tried and not adopted (nested CV on syn_200_10 seeds 0-11, accuracy
+            # at the best grid point on 12 syn_200 / syn_500 problems): C = 0.03 (the same
+            # predictions as 0.1, where every alpha is already at its bound), lift 0.25-2,
+            # "scale", "sphere", a constant added to the input kernel, sigma in descending
+            # order (ties to the widest kernel). At its best grid point MMR trails SVC's by
+            # 1.7 points there with the defaults; only "scale" and lift 2 close that, and they
+            # lose 1.4-1.7 points at the best grid point on average over the 12 problems.
             {"C": [0.1, 0.3, 1, 3, 10],
              "sigma": [0.1, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.6, 0.7, 1.0, 1.5,
                        2.5]}),
