@@ -67,13 +67,14 @@ def test_browser_renders_recording(recording, tmp_path):
     cmd = [CHROMIUM, "--headless=new", "--no-sandbox", "--disable-gpu",
            "--disable-background-networking", "--disable-component-update", "--disable-sync",
            "--disable-dev-shm-usage", "--no-first-run",
-           f"--screenshot={shot}", "--window-size=800,600", "--virtual-time-budget=5000"]
-    # Headless Chromium (156) now and then never returns from this page (2 of 6 idle runs
-    # here, with or without the camera framing; a rerun renders in 5-25 s): 5 attempts.
+           f"--screenshot={shot}", "--window-size=800,600"]
+    # No --virtual-time-budget: with it headless Chromium (156) often never returned from this
+    # page (all 10 attempts of two test runs, 3 of 6 single tries); without it 6 of 6 rendered
+    # the robot in 1-3 s. The attempts stay, in case it hangs anyway.
     for attempt in range(5):
         try:
             subprocess.run([*cmd, f"--user-data-dir={tmp_path / f'profile{attempt}'}",
-                            recording.as_uri()], check=True, capture_output=True, timeout=40)
+                            recording.as_uri()], check=True, capture_output=True, timeout=60)
             break
         except subprocess.TimeoutExpired:
             if attempt == 4:
