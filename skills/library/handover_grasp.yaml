@@ -27,9 +27,13 @@
 #     robot-side cover, thumb on the far one. The left tip lets go and parks; the right lifts 6 cm and
 #     holds (logged).
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
-# Known failures (benchmarks/grasp.py --task handover_grasp): the squeeze slips round the
-# rounded spine when a long edge lands first (state top: the spine is under the right tip), and
-# a book standing on its spine (state binding) tips over during the hand-off.
+# Known failures (benchmarks/grasp.py --task handover_grasp; README): in states top and bottom
+# one tip squeezes the rounded spine; a point pressing a convex cylinder is laterally unstable
+# beyond the friction angle (a few mm of sideways shift for a 1-2 cm spine radius), so a bump
+# on landing or standing up turns the book about the other tip (top 36 %, bottom 71 %). In
+# state binding the book stands on its spine and tips over during the hand-off (64 %). Idea
+# not tried: squeeze the flat short edges (head and tail) in every state, i.e. along the
+# object frame's x when the camera's outline says the long edges are +-y (a second program).
 name: handover_grasp
 kind: complex
 description: squeeze near the far edge, lift so the book hangs, set it down on its near edge, right hand pinches the top, left lets go
