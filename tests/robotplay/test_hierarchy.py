@@ -37,8 +37,8 @@ def test_grasps_are_learned_first_and_join_the_placements(tree):
     lean = doc["tasks"]["lean_against_wall"]
     # The tabletop grasp holds the book by its binding from every state; the handover grasp
     # by the edge that faces away after its own preparation (the binding only where that
-    # ends in state open). Lean learns the tabletop grasp where the handover's learned
-    # pathway does not hold by the spine, and succeeds more often with it.
+    # ends in state open), so lean succeeds more often with the tabletop grasp. (Which grasp
+    # lean's 60 roll-outs end up preferring per state is left to the learner.)
     mapping = lean["learned_mapping"]
     spine = handover_holds_by_the_spine(doc)
     assert set(mapping) - spine  # (some state where only the tabletop grasp serves)
