@@ -202,11 +202,12 @@ class SkillDriver(LeafSystem):
             if target.frame == "object" and any(target.anchor):
                 X_WO = X_WO @ RigidTransform(
                     0.5 * np.asarray(target.anchor, float) * m.object_size)
-            X = X_WO @ RigidTransform(rpy, target.xyz)
+            X = X_WO @ RigidTransform(rpy, self._offset(target, m))
         elif target.frame in RELATIVE_FRAMES:
             X0 = vector_to_pose(m.cmd[arm].pose)
             d = np.asarray(target.xyz, float)
             if target.frame == "start_object":  # the offset along the object's axes
+                d = self._offset(target, m)
                 if any(target.anchor):
                     d = d + 0.5 * np.asarray(target.anchor, float) * m.object_size
                 d = RotationMatrix.MakeZRotation(robot_aligned_yaw(m.object[3])) @ d
@@ -214,6 +215,15 @@ class SkillDriver(LeafSystem):
         else:
             raise ValueError(f"unknown reference frame '{target.frame}'")
         return pose_to_vector(X)
+
+    @staticmethod
+    def _offset(target: ArmTarget, m: DriverMemory) -> np.ndarray:
+        """``xyz`` plus the multiples of the outline's depth and thickness (object axes)."""
+        d = np.asarray(target.xyz, float)
+        if any(target.per_depth) or any(target.per_thickness):
+            d = d + (np.asarray(target.per_depth, float) * m.object_size[0]
+                     + np.asarray(target.per_thickness, float) * m.object_size[2])
+        return d
 
     def _observe(self, m: DriverMemory, context) -> None:
         m.object = np.array(self._obj.Eval(context))

@@ -10,7 +10,9 @@ when the phase starts; offsets in world axes); ``start_object`` (the same, offse
 object frame's axes, so a book lying a few degrees off still gets pushed along its own
 edges). A target in the ``object`` frame may be anchored on the camera's outline of the object
 (``anchor``: multiples of its half extents); in ``start_object`` the anchor adds that many
-half extents to the offset. Positions are metres, angles degrees.
+half extents to the offset. In both, ``per_depth`` and ``per_thickness`` add multiples of the
+outline's depth and thickness to the offset, so one program serves books of different sizes.
+Positions are metres, angles degrees.
 """
 
 import dataclasses as dc
@@ -46,6 +48,12 @@ class ArmTarget:
     # Frame ``start_object``: add them to the offset (e.g. [0, 1, 0]: half the extent along
     # +y further).
     anchor: list[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])
+    # Offsets that grow with the outline (frames ``object`` and ``start_object``, object
+    # axes): these multiples of the object's depth (its extent along the frame's x, from the
+    # robot-facing edge to the far one) and of its thickness (extent along z) are added to
+    # ``xyz``, e.g. per_depth [0.5, 0, 0.5]: half a book width in and up (entries in [-3, 3]).
+    per_depth: list[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])
+    per_thickness: list[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])
     # [rot x3 (N·m/rad), trans x3 (N/m)], world axes; empty: keep the previous phase's.
     stiffness: list[float] = dc.field(default_factory=list)
     # Feed-forward wrench the TCP applies [N·m x3, N x3], world axes.

@@ -71,9 +71,14 @@ def validate_skill(s: Skill) -> Skill:
                 bad(where, f"{arm}: unknown frame '{t.frame}' (one of {list(FRAMES)})")
             if len(t.anchor) != 3 or any(abs(a) > 2.0 for a in t.anchor):
                 bad(where, f"{arm}: anchor {t.anchor} needs 3 values in [-2, 2]")
-            if any(t.anchor) and t.frame not in ("object", "start_object"):
-                bad(where, f"{arm}: anchor needs frame 'object' or 'start_object', "
-                           f"not '{t.frame}'")
+            for key in ("anchor", "per_depth", "per_thickness"):
+                if any(getattr(t, key)) and t.frame not in ("object", "start_object"):
+                    bad(where, f"{arm}: {key} needs frame 'object' or 'start_object', "
+                               f"not '{t.frame}'")
+            for key in ("per_depth", "per_thickness"):
+                v = getattr(t, key)
+                if len(v) != 3 or any(abs(a) > 3.0 for a in v):
+                    bad(where, f"{arm}: {key} {v} needs 3 values in [-3, 3]")
             if t.hand and t.hand not in HAND_POSTURES:
                 bad(where, f"{arm}: unknown hand posture '{t.hand}' "
                            f"(one of {sorted(HAND_POSTURES)})")

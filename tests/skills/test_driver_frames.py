@@ -88,3 +88,23 @@ def test_anchor_in_start_object_adds_half_extents_to_the_offset(yaw):
     np.testing.assert_allclose(X.translation(), START.translation() + (0.01 + extent_y / 4) * ey
                                + [0, 0, 0.02], atol=1e-12)
     assert X.rotation().IsNearlyEqualTo(START.rotation(), 1e-12)
+
+
+@pytest.mark.parametrize("yaw", [0.0, 95.0])
+@pytest.mark.parametrize("frame", ["start_object", "object"])
+def test_offsets_grow_with_the_outlines_depth_and_thickness(yaw, frame):
+    """per_depth [0.5, 0, 0.25] and per_thickness [1, 0, 0]: half the depth (the extent along
+    the frame's x, whichever body axis that is) plus one thickness in, a quarter depth up."""
+    driver = SkillDriver(["right"], np.full(6, 100.0))
+    m = driver.idle_memory({"right": pose_to_vector(START)})
+    m.object = np.array([0.58, 0.0, 0.75, np.deg2rad(yaw)])
+    m.object_size = outline_in_object_frame([0.16, 0.24, 0.03], m.object[3])
+    a = robot_aligned_yaw(np.deg2rad(yaw))
+    ex = np.array([np.cos(a), np.sin(a), 0])
+    depth = 0.16 if yaw < 45 else 0.24
+    X = vector_to_pose(driver._goal(ArmTarget(
+        xyz=[0.01, 0, 0], per_depth=[0.5, 0, 0.25], per_thickness=[1, 0, 0], frame=frame),
+        m, "right"))
+    origin = START.translation() if frame == "start_object" else np.array([0.58, 0, 0.75])
+    np.testing.assert_allclose(X.translation(), origin + (0.01 + depth / 2 + 0.03) * ex
+                               + [0, 0, depth / 4], atol=1e-12)

@@ -58,6 +58,10 @@ def test_user_skill_round_trip(tmp_path):
     ({"xyz": [0, 0, 0], "anchor": [0, 2.5, 0]}, "anchor"),
     ({"xyz": [0, 0, 0], "anchor": [0, 1]}, "anchor"),
     ({"xyz": [0, 0, 0], "frame": "start", "anchor": [0, 1, 0]}, "anchor needs frame 'object'"),
+    ({"xyz": [0, 0, 0], "frame": "start_object", "per_depth": [3.5, 0, 0]}, "per_depth"),
+    ({"xyz": [0, 0, 0], "frame": "start_object", "per_thickness": [1, 0]}, "per_thickness"),
+    ({"xyz": [0, 0, 0], "frame": "world", "per_depth": [0.5, 0, 0]},
+     "per_depth needs frame 'object'"),
 ])
 def test_bad_anchor_is_refused_by_name(tmp_path, target, why):
     import yaml
