@@ -32,9 +32,10 @@ shape of the edge that faces the robot:
    following) and the right hand pulls back by 12 mm. Tips that are centimetres under the
    bottom face still carry the binding; a fingertip hooked 3-5 mm into a groove comes out and
    the edge drops onto the table. This is where the other states fail.
-4. **Tip up and grasp.** The left fingertips wait as a backstop 3 cm beyond the far edge (the
-   brace found it). Pushing first up, then in (two compliant segments along the fingertips'
-   arc about the far edge, plus feed-forward force) rotates the book about its far edge
+4. **Tip up and grasp.** The left fingertips wait as a backstop one book thickness beyond the
+   far edge (the brace found it; the camera's outline gives the thickness), 0.3 book lengths
+   to the side. Pushing first up, then in (compliant segments along the fingertips' arc about
+   the far edge, scaled with the book's width, plus feed-forward force) rotates the book about its far edge
    without sliding it along the table, until it stands on it and touches the backstop (a
    guard on the left wrist ends the push; a single straight push cut inside the arc, and its
    extra inward force slid wide, heavy books 2-3 cm so they met the backstop at ~80 degrees

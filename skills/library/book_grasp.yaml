@@ -23,7 +23,7 @@
 #     bottom face and the book stays on them; a fingertip hooked 3-5 mm into a groove comes
 #     out and the edge falls. Everything after this only completes the grasp of a book that
 #     rests on the fingers: otherwise it closes the hand on air and the reward reads no load.
-#  4. tilt up + grasp: the left fingertips wait as a backstop 3 cm beyond the far edge (found
+#  4. tilt up + grasp: the left fingertips wait as a backstop one thickness beyond the far edge (found
 #     by the brace); pushing up, then in (along the arc) rotates the book about its far edge,
 #     without sliding it, until it stands on it and touches the backstop (guard on the left
 #     wrist), within a few degrees of vertical for every thickness, so it then stands on its
@@ -32,6 +32,16 @@
 #     comes over the book, touches the spine with its thumb from above (guard), straddles the
 #     book and pinches it 4 cm below the spine (fingers on one cover, thumb on the other),
 #     lifts it 6 cm and holds it (logged).
+# Book size: moves that depend on it are scaled by the camera outline (per_depth, per_thickness,
+# anchor; skills/phases.py): the tilt arc by the depth (the book's width from the near edge to
+# the far one), the backstop by the thickness (the standing book's far cover) and by the length
+# (it must meet the book, not pass its end), the thumb's touch and the straddle by half the
+# thickness. The brace presses down 8 N so that its fingertips stay on the table against a thin
+# book's edge (without it they rode up over a 1.3 cm book and the push slid the book away).
+# Books thicker than about 4 cm still fail: the curled fingers rest on the spine's bulge (its
+# radius is up to half the thickness), about 1 cm above and in front of where the tips would
+# have to press, so the roll never gets them under the edge (benchmarks/grasp.py with
+# benchmarks/tasks/book_grasp_wide.yaml; README, "Skill hierarchies").
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
 name: book_grasp
 kind: complex
@@ -59,7 +69,8 @@ phases:
 - name: brace
   duration: 0.5
   arms:
-    left: {frame: start_object, xyz: [-0.004, 0, 0], stiffness: [60, 60, 60, 3000, 1500, 1500]}
+    left: {frame: start_object, xyz: [-0.004, 0, 0], stiffness: [60, 60, 60, 3000, 1500, 1500],
+           wrench: [0, 0, 0, 0, 0, -8]}
 # ---- right fingertips (thumb curled away) on the table, against the robot-facing edge ----------
 - name: find_edge
   duration: 2.4
@@ -160,10 +171,12 @@ phases:
   duration: 0.5
   arms:
     left: {frame: start_object, xyz: [0, 0, 0.05], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+# One thickness beyond the far edge (3.5 cm - 3.5 cm from the pin) and 0.3 lengths along it.
 - name: to_backstop
   duration: 0.7
   arms:
-    left: {frame: start_object, xyz: [0.065, 0.10, 0.01]}
+    left: {frame: start_object, xyz: [0.035, 0, 0.01], anchor: [0, 0.6, 0],
+           per_thickness: [1.0, 0, 0]}
 - name: backstop
   duration: 0.5
   arms:
@@ -171,21 +184,32 @@ phases:
 # ---- 4. tilt the book up about its far edge (up and in) until it stands on it -----------------
 # The left fingertips wait just beyond where the standing book's far cover will be: the guard
 # ends the push when the book touches them (it then stands on its own, within a few degrees of
-# vertical for every thickness). The push follows the fingertips' arc about the far edge in two
-# segments (first mostly up, then mostly in): one straight push cuts inside the arc, and its
+# vertical for every thickness). The push follows the fingertips' arc about the far edge (its
+# radius is the book's depth: per_depth) in segments (first mostly up, then mostly in): one straight push cuts inside the arc, and its
 # extra inward force slid wide, heavy books 2-3 cm along the table, so that they met the
 # backstop at ~80 deg and fell back.
 - name: tilt_up
   duration: 1.5
   arms:
-    right: {frame: start_object, xyz: [0.055, 0, 0.08], stiffness: [60, 60, 60, 200, 1500, 400],
+    right: {frame: start_object, per_depth: [0.324, 0, 0.47],
+            stiffness: [60, 60, 60, 200, 1500, 400],
             wrench: [0, 0, 0, 1, 0, 3]}
   guard: {arm: left, axis: 0, above: 0.7}
 - name: tilt_up_b
   duration: 1.5
   arms:
-    right: {frame: start_object, xyz: [0.095, 0, 0.04], stiffness: [60, 60, 60, 200, 1500, 400],
+    right: {frame: start_object, per_depth: [0.559, 0, 0.235],
+            stiffness: [60, 60, 60, 200, 1500, 400],
             wrench: [0, 0, 0, 2, 0, 2]}
+  guard: {arm: left, axis: 0, above: 0.7}
+# Wide, heavy books lag the compliant push: finish the arc towards the backstop (the guard ends
+# it at once when the book already rests there).
+- name: tilt_up_c
+  duration: 1.0
+  arms:
+    right: {frame: start_object, per_depth: [0.15, 0, 0],
+            stiffness: [60, 60, 60, 200, 1500, 400],
+            wrench: [0, 0, 0, 2, 0, 0]}
   guard: {arm: left, axis: 0, above: 0.7}
 - name: resync_3
   duration: 0.1
@@ -220,7 +244,7 @@ phases:
 - name: over_spine
   duration: 0.7
   arms:
-    right: {frame: start_object, xyz: [0.109, 0, 0]}
+    right: {frame: start_object, xyz: [0.094, 0, 0], per_thickness: [0.5, 0, 0]}
 - name: touch_spine
   duration: 2.0
   arms:
@@ -233,7 +257,7 @@ phases:
 - name: straddle
   duration: 0.6
   arms:
-    right: {frame: start_object, xyz: [0.0435, 0, 0]}
+    right: {frame: start_object, xyz: [0.0285, 0, 0], per_thickness: [0.5, 0, 0]}
 - name: descend
   duration: 0.8
   arms:
