@@ -38,9 +38,9 @@
 # (it must meet the book, not pass its end), the thumb's touch and the straddle by half the
 # thickness. The brace presses down 8 N so that its fingertips stay on the table against a thin
 # book's edge (without it they rode up over a 1.3 cm book and the push slid the book away).
-# Books thicker than about 4 cm still fail: the curled fingers rest on the spine's bulge (its
-# radius is up to half the thickness), about 1 cm above and in front of where the tips would
-# have to press, so the roll never gets them under the edge (benchmarks/grasp.py with
+# Books thicker than about 4 cm still fail: the tips stay about 1 cm in front of the spine's
+# lower part and never get under it (by the geometry the fingers rest on the spine's bulge,
+# whose radius is up to half the thickness, before the tips touch) (benchmarks/grasp.py with
 # benchmarks/tasks/book_grasp_wide.yaml; README, "Skill hierarchies").
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
 name: book_grasp
