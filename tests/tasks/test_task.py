@@ -1,6 +1,7 @@
 """Tasks as data: the shipped tasks load, and a bad task file fails naming file and field."""
 
 import dataclasses as dc
+from pathlib import Path
 
 import pytest
 
@@ -21,6 +22,24 @@ def test_shipped_tasks_load_and_round_trip():
     BOOK.world.ranges["mass"][0] = 99.0
     assert load_task("book_grasp").world.ranges["mass"][0] != 99.0
     BOOK.world.ranges["mass"][0] = load_task("book_grasp").world.ranges["mass"][0]
+
+
+BENCHMARK_TASKS = sorted((Path(__file__).resolve().parents[2] / "benchmarks" / "tasks")
+                         .glob("*.yaml"))
+
+
+@pytest.mark.parametrize("path", BENCHMARK_TASKS, ids=lambda p: p.stem)
+def test_benchmark_task_variants_load_and_differ_from_their_task_only_in_the_books(path):
+    """benchmarks/tasks/*_wide.yaml: a shipped task on the wider books (its skills, states and
+    learning unchanged; thickness 1.2-5 cm, width 12-22, length 18-30, mass 0.15-1.2 kg)."""
+    variant = load_task(path)
+    base = load_task(path.stem.removesuffix("_wide"))
+    assert variant.complex_skill == base.complex_skill
+    assert variant.state_names == base.state_names
+    assert variant.learning == base.learning
+    r = variant.world.ranges
+    assert (r["thickness"], r["width"], r["length"], r["mass"]) == (
+        [0.012, 0.05], [0.12, 0.22], [0.18, 0.30], [0.15, 1.2])
 
 
 def _write(tmp_path, text):
