@@ -32,7 +32,7 @@ MMR ConvergenceWarnings are counted (grid search and timed fits), not hidden.
 
 Prints a table and writes benchmarks/results/mmr.json.
 
-    .venv/bin/python benchmarks/mmr.py                  # everything (about 25 minutes)
+    .venv/bin/python benchmarks/mmr.py                  # everything (about an hour here)
     .venv/bin/python benchmarks/mmr.py --only iris syn_500_5_0 --repeats 3
 """
 

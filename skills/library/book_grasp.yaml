@@ -202,15 +202,16 @@ phases:
             stiffness: [60, 60, 60, 200, 1500, 400],
             wrench: [0, 0, 0, 2, 0, 2]}
   guard: {arm: left, axis: 0, above: 0.7}
-# Wide, heavy books lag the compliant push: finish the arc towards the backstop (the guard ends
-# it at once when the book already rests there).
+# Wide, heavy books lag the compliant push: finish the arc until the camera sees the face
+# standing (the guard ends it at once if it already stands; a force guard here let a thin book
+# already at the backstop be pushed on over it).
 - name: tilt_up_c
   duration: 1.0
   arms:
     right: {frame: start_object, per_depth: [0.15, 0, 0],
             stiffness: [60, 60, 60, 200, 1500, 400],
             wrench: [0, 0, 0, 2, 0, 0]}
-  guard: {arm: left, axis: 0, above: 0.7}
+  guard: {signal: tilt, above: 86.0}
 - name: resync_3
   duration: 0.1
   arms:
