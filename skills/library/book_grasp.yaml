@@ -38,9 +38,10 @@
 # (it must meet the book, not pass its end), the thumb's touch and the straddle by half the
 # thickness. The brace presses down 8 N so that its fingertips stay on the table against a thin
 # book's edge (without it they rode up over a 1.3 cm book and the push slid the book away).
-# Books thicker than about 4 cm still fail: the tips stay about 1 cm in front of the spine's
-# lower part and never get under it (by the geometry the fingers rest on the spine's bulge,
-# whose radius is up to half the thickness, before the tips touch) (benchmarks/grasp.py with
+# Books thicker than about 3.7 cm still fail: near the table the cover boards stick out in
+# front of the round spine (about 1 cm on a 5 cm book), the 12 mm tip sphere touches the
+# spine above and the bottom board's corner below its centre, that contact pushes the book
+# down and in, and the roll never lifts the edge over the tips (benchmarks/grasp.py with
 # benchmarks/tasks/book_grasp_wide.yaml; README, "Skill hierarchies").
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
 name: book_grasp
