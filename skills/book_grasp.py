@@ -35,9 +35,10 @@ shape of the edge that faces the robot:
 4. **Tip up and grasp.** The left fingertips wait as a backstop one book thickness beyond the
    far edge (the brace found it; the camera's outline gives the thickness), 0.3 book lengths
    to the side. Pushing first up, then in (compliant segments along the fingertips' arc about
-   the far edge, scaled with the book's width, plus feed-forward force) rotates the book about its far edge
-   without sliding it along the table, until it stands on it and touches the backstop (a
-   guard on the left wrist ends the push; a single straight push cut inside the arc, and its
+   the far edge, scaled with the book's width, plus feed-forward force) rotates the book
+   about its far edge without sliding it along the table, until it stands on it and touches
+   the backstop (a guard on the left wrist ends the push, the camera's tilt the last segment;
+   a single straight push cut inside the arc, and its
    extra inward force slid wide, heavy books 2-3 cm so they met the backstop at ~80 degrees
    and fell back); the backstop's distance keeps the standing book within a few degrees
    of vertical, inside its tipping angle atan(thickness / width), so it stands on its own.
