@@ -2,10 +2,10 @@
 
 Each trial draws a book from the task's ranges with its placement noise (±1 cm, ±5° for
 book_grasp) from one seeded numpy Generator; trial i uses the same book in every state.
-Prints one line per trial and saves benchmarks/results/grasp.json (success rate per state,
-timing, trials).
+Prints one line per trial (as trials finish) and saves benchmarks/results/grasp.json (success
+rate per state, timing, trials in book-then-state order, the same whatever ``--workers``).
 
-Run: .venv/bin/python benchmarks/grasp.py --task book_grasp --n 10 --seed 0
+Run: .venv/bin/python benchmarks/grasp.py --task book_grasp --n 10 --seed 0 [--workers 2]
 """
 
 import argparse
@@ -21,6 +21,7 @@ _HERE = Path(__file__).resolve().parent
 sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 sys.path.insert(0, str(_HERE.parent))
 
+from robotplay.parallel import run_tasks  # noqa: E402
 from skills.book_grasp import run_trial  # noqa: E402
 from skills.sampling import draw_object  # noqa: E402
 from tasks import load_task  # noqa: E402
@@ -34,30 +35,39 @@ def main(argv=None) -> dict:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--task", default="book_grasp", help="task name or YAML file")
     ap.add_argument("--states", default="", help="comma-separated states (default: all)")
+    ap.add_argument("--workers", type=int, default=1, help="trials run in parallel processes")
     ap.add_argument("--out", default=str(OUT))
     a = ap.parse_args(argv)
     task = load_task(a.task)
     states = [s for s in a.states.split(",") if s] or list(task.state_names)
     for s in states:
         task.state(s)  # unknown states fail here, naming the known ones
+    if a.workers < 1:
+        ap.error(f"--workers {a.workers}: needs at least 1")
     rng = np.random.default_rng(a.seed)
     books = [draw_object(rng, task) for _ in range(a.n)]
-    trials = []
+    jobs = [(i, state) for i in range(a.n) for state in states]
     t0 = time.perf_counter()
-    for i, draw in enumerate(books):
+
+    def report(k: int, r: dict) -> None:
+        i, state = jobs[k]
+        bp = books[i].params
+        print(f"book {i:2d} {state:8s} {'OK  ' if r['success'] else 'fail'} "
+              f"|F|={r['median_force_N']:5.2f} lift={r['lift_m']:.3f} "
+              f"dz_book={r['book_z_rise_m']:+.3f} t={bp.thickness:.3f} w={bp.width:.3f} "
+              f"m={bp.mass:.2f} sim={r['sim_seconds']:.1f}s wall={r['wall_seconds']:.1f}s "
+              f"{'' if r['success'] else r['reason']}", flush=True)
+
+    results = run_tasks(run_trial, [(task, state, books[i]) for i, state in jobs],
+                        workers=a.workers, progress=False, on_result=report)
+    trials = []
+    for (i, _), r in zip(jobs, results, strict=True):
+        draw = books[i]
         bp = draw.params
-        noise = (draw.dx, draw.dy, draw.dyaw_deg)
-        for state in states:
-            r = run_trial(task, state, draw)
-            r.update(book=i, thickness=round(bp.thickness, 4), width=round(bp.width, 4),
-                     length=round(bp.length, 4), mass=round(bp.mass, 3),
-                     noise=[round(v, 4) for v in noise])
-            trials.append(r)
-            print(f"book {i:2d} {state:8s} {'OK  ' if r['success'] else 'fail'} "
-                  f"|F|={r['median_force_N']:5.2f} lift={r['lift_m']:.3f} "
-                  f"dz_book={r['book_z_rise_m']:+.3f} t={bp.thickness:.3f} w={bp.width:.3f} "
-                  f"m={bp.mass:.2f} sim={r['sim_seconds']:.1f}s wall={r['wall_seconds']:.1f}s "
-                  f"{'' if r['success'] else r['reason']}", flush=True)
+        r.update(book=i, thickness=round(bp.thickness, 4), width=round(bp.width, 4),
+                 length=round(bp.length, 4), mass=round(bp.mass, 3),
+                 noise=[round(v, 4) for v in (draw.dx, draw.dy, draw.dyaw_deg)])
+        trials.append(r)
     rate = {s: float(np.mean([t["success"] for t in trials if t["state"] == s])) for s in states}
     sim = [t["sim_seconds"] for t in trials]
     wall = [t["wall_seconds"] for t in trials]
