@@ -199,18 +199,13 @@ class SkillDriver(LeafSystem):
             x, y, z, yaw = m.object if target.frame == "object" else m.item
             yaw = robot_aligned_yaw(yaw)
             X_WO = RigidTransform(RotationMatrix.MakeZRotation(yaw), [x, y, z])
-            if target.frame == "object" and any(target.anchor):
-                X_WO = X_WO @ RigidTransform(
-                    0.5 * np.asarray(target.anchor, float) * m.object_size)
             X = X_WO @ RigidTransform(rpy, self._offset(target, m))
         elif target.frame in RELATIVE_FRAMES:
             X0 = vector_to_pose(m.cmd[arm].pose)
             d = np.asarray(target.xyz, float)
             if target.frame == "start_object":  # the offset along the object's axes
-                d = self._offset(target, m)
-                if any(target.anchor):
-                    d = d + 0.5 * np.asarray(target.anchor, float) * m.object_size
-                d = RotationMatrix.MakeZRotation(robot_aligned_yaw(m.object[3])) @ d
+                d = RotationMatrix.MakeZRotation(robot_aligned_yaw(m.object[3])) @ \
+                    self._offset(target, m)
             X = RigidTransform(X0.rotation() @ RotationMatrix(rpy), X0.translation() + d)
         else:
             raise ValueError(f"unknown reference frame '{target.frame}'")
@@ -218,11 +213,15 @@ class SkillDriver(LeafSystem):
 
     @staticmethod
     def _offset(target: ArmTarget, m: DriverMemory) -> np.ndarray:
-        """``xyz`` plus the multiples of the outline's depth and thickness (object axes)."""
+        """``xyz`` grown with the camera outline, along the object axes: ``anchor`` half
+        extents, ``per_depth`` depths and ``per_thickness`` thicknesses (only the object
+        frames allow them; in ``object`` the anchor thus shifts the frame's origin)."""
         d = np.asarray(target.xyz, float)
-        if any(target.per_depth) or any(target.per_thickness):
-            d = d + (np.asarray(target.per_depth, float) * m.object_size[0]
-                     + np.asarray(target.per_thickness, float) * m.object_size[2])
+        if any(target.anchor) or any(target.per_depth) or any(target.per_thickness):
+            size = m.object_size
+            d = d + (0.5 * np.asarray(target.anchor, float) * size
+                     + np.asarray(target.per_depth, float) * size[0]
+                     + np.asarray(target.per_thickness, float) * size[2])
         return d
 
     def _observe(self, m: DriverMemory, context) -> None:
