@@ -3,7 +3,9 @@
 The book is what the haptic sensing actions feel: sliding a fingertip along the
 edge that faces the robot meets a different profile at each edge.
 
-- binding (spine): a cylinder that bulges a little beyond the cover boards;
+- binding (spine): a cylinder that bulges a little beyond the cover boards' width; the
+  boards end at its axis (the joints), so at the binding the spine is the outermost surface
+  at every height, as on a real book whose covers are hinged to a rounded spine;
 - fore-edge (the state open): two cover boards overhanging the page block, i.e. a groove;
 - head and tail: the same groove, with the spine's end flush with the covers at one end
   (its left or right end, seen from the robot, tells head from tail).
@@ -100,6 +102,15 @@ class BookParams:
         """x of the spine cylinder's axis (its outermost point is at -width/2 - bulge)."""
         return -self.width / 2 + self.spine_radius - self.spine_bulge
 
+    def boards_x_range(self) -> tuple[float, float]:
+        """Cover boards from the spine's axis (the joint) to the fore-edge.
+
+        Boards that ran the full width would stand out in front of the spine near the table
+        and the top (by up to its radius less the bulge: ~1 cm on a 5 cm book), a profile no
+        rounded-spine book has; a fingertip pushing on that corner presses the book down.
+        """
+        return self.spine_center_x(), self.width / 2
+
     def pages_x_range(self) -> tuple[float, float]:
         """Page block from the spine's axis to the fore-edge, recessed by ``overhang``."""
         return self.spine_center_x(), self.width / 2 - self.overhang
@@ -161,10 +172,11 @@ def sample_book_params(
 def book_sdf(params: BookParams | None = None) -> str:
     """SDFormat text of the book: model and link both named ``params.name``.
 
-    Collision geometries (names): ``bottom_cover`` and ``top_cover`` boards (width x length x
-    cover_thickness), ``pages`` (recessed by ``overhang`` at head, tail and fore-edge, between
-    the covers, friction ``mu_pages``), ``spine`` (cylinder along y at the binding, friction
-    ``mu_spine``) and eight feet ``pad_<lower|upper>_<spine|fore>_<tail|head>``: 1 mm spheres
+    Collision geometries (names): ``bottom_cover`` and ``top_cover`` boards (from the spine's
+    axis to the fore-edge, :meth:`BookParams.boards_x_range`, x length x cover_thickness),
+    ``pages`` (recessed by ``overhang`` at head, tail and fore-edge, between the covers,
+    friction ``mu_pages``), ``spine`` (cylinder along y at the binding, friction ``mu_spine``)
+    and eight feet ``pad_<lower|upper>_<spine|fore>_<tail|head>``: 1 mm spheres
     in the cover corners standing out ``foot_height`` beyond the boards. Resting on a table
     the book stands on its four bottom feet (four steady point contacts; a box on a box gives
     only one, jumping, contact point and the book would rock); the boards hover
@@ -180,6 +192,7 @@ def book_sdf(params: BookParams | None = None) -> str:
     x0, x1 = p.pages_x_range()
     pages_size = (x1 - x0, L - 2 * p.overhang, t - 2 * (c + g))
     pages_pose = ((x0 + x1) / 2, 0.0, t / 2)
+    b0, b1 = p.boards_x_range()
 
     def props(mu):
         return (
@@ -220,21 +233,20 @@ def book_sdf(params: BookParams | None = None) -> str:
     pad_r = 0.001
     pads = ""
     for iz, z in (("lower", pad_r), ("upper", t - pad_r)):
-        for ix, x in (("spine", -w / 2 + pad_r), ("fore", w / 2 - pad_r)):
+        for ix, x in (("spine", b0 + pad_r), ("fore", b1 - pad_r)):
             for iy, y in (("tail", -L / 2 + pad_r), ("head", L / 2 - pad_r)):
                 pads += piece(
                     f"pad_{iz}_{ix}_{iy}", (x, y, z, 0, 0, 0),
                     f"<sphere><radius>{_f(pad_r)}</radius></sphere>", p.mu_cover, COVER_RGBA,
                     visual=False,
                 )
+    bx, board = (b0 + b1) / 2, box(b1 - b0, L, c)
     spine = (
         f"<cylinder><radius>{_f(p.spine_radius)}</radius><length>{_f(L)}</length></cylinder>"
     )
     body = (
-        piece("bottom_cover", (0, 0, g + c / 2, 0, 0, 0), box(w, L, c), p.mu_cover, COVER_RGBA)
-        + piece(
-            "top_cover", (0, 0, t - g - c / 2, 0, 0, 0), box(w, L, c), p.mu_cover, COVER_RGBA
-        )
+        piece("bottom_cover", (bx, 0, g + c / 2, 0, 0, 0), board, p.mu_cover, COVER_RGBA)
+        + piece("top_cover", (bx, 0, t - g - c / 2, 0, 0, 0), board, p.mu_cover, COVER_RGBA)
         + piece("pages", (*pages_pose, 0, 0, 0), box(*pages_size), p.mu_pages, PAGES_RGBA)
         + piece(
             "spine",

@@ -45,7 +45,7 @@ shape of the edge that faces the robot:
    The right hand touches the book's near cover again (guard: the book may have run ahead),
    backs off 5 cm (so the opening fingers clear it), the left hand parks, the right hand
    opens, comes over the book, touches the spine with its thumb from above (guard), straddles
-   the book and pinches it 4 cm below the spine
+   the book and pinches it 5 cm below the spine
    (fingers on one cover, thumb on the other), lifts 6 cm and holds. In a failed state these
    phases close the hand on air (the guards just time out).
 
@@ -57,10 +57,19 @@ camera's yaw, reduced modulo 90 degrees). With offsets along world axes a book l
 degrees off was pushed slightly askew: thin ones toppled over the backstop, thick ones slipped
 out of the pinch (play session seed 0, roll-outs 45 and 48).
 
-Known limits: the roll relies on friction (tip/spine) against the book's weight, so thick,
-heavy books (t ~ 0.04 m, m ~ 0.65 kg) can end with the tips too shallow under the binding
-and drop when the brace lets go (roll-outs 30, 31 of that session); the skill takes about
-32 s of simulated time.
+The spine matters beyond its curve: the book's cover boards end at the spine's axis
+(:meth:`models.book.BookParams.boards_x_range`). With boards running the full width they
+stood out in front of a thick book's spine near the table (~1 cm at 5 cm thickness); the tip
+sphere then touched the spine above and the board's corner below its centre, that contact
+pressed the book down, and no book thicker than ~3.7 cm was lifted. On the spine's round
+underside the tips need a firmer, deeper scoop (half a thickness more, 1000 N/m) before the
+flat bottom face carries the book through the retract test, and the pinch goes 5 cm below
+the standing book's top (4 cm let the thumb ride up onto the spine's round).
+
+Known limits: the roll and the scoop rely on friction against the book's weight, so the
+heaviest, widest books (~1 kg, 20-22 cm) can end with the tips too shallow under the binding
+and drop at the retract test, or slip out of the pinch; the skill takes about 32 s of
+simulated time.
 
 :func:`run_trial` sets up one book in a state (with pose noise), runs the skill and returns
 the force-measured reward plus the experimenter's ground truth (for tests and benchmarks only).

@@ -30,7 +30,7 @@
 #     own. The right hand touches the standing book's near cover again (guard), backs off 5 cm,
 #     the left hand parks, the right hand opens,
 #     comes over the book, touches the spine with its thumb from above (guard), straddles the
-#     book and pinches it 4 cm below the spine (fingers on one cover, thumb on the other),
+#     book and pinches it 5 cm below the spine (fingers on one cover, thumb on the other),
 #     lifts it 6 cm and holds it (logged).
 # Book size: moves that depend on it are scaled by the camera outline (per_depth, per_thickness,
 # anchor; skills/phases.py): the tilt arc by the depth (the book's width from the near edge to
@@ -38,11 +38,12 @@
 # (it must meet the book, not pass its end), the thumb's touch and the straddle by half the
 # thickness. The brace presses down 8 N so that its fingertips stay on the table against a thin
 # book's edge (without it they rode up over a 1.3 cm book and the push slid the book away).
-# Books thicker than about 3.7 cm still fail: near the table the cover boards stick out in
-# front of the round spine (about 1 cm on a 5 cm book), the 12 mm tip sphere touches the
-# spine above and the bottom board's corner below its centre, that contact pushes the book
-# down and in, and the roll never lifts the edge over the tips (benchmarks/grasp.py with
-# benchmarks/tasks/book_grasp_wide.yaml; README, "Skill hierarchies").
+# The scoop pushes half a thickness deeper and twice as stiff (1000 N/m) as it did for the
+# nominal books: on a thick book the flat bottom face begins at the spine's axis, up to 2.5 cm
+# in from the edge, and a heavy one (~1 kg) stopped the softer push with the tips still on the
+# spine's round underside, from which the retract test pulled them out. Over the wider books
+# (benchmarks/grasp.py with benchmarks/tasks/book_grasp_wide.yaml; README, "Skill hierarchies")
+# the two books it still drops are both ~1 kg and 20-22 cm wide.
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
 name: book_grasp
 kind: complex
@@ -127,7 +128,8 @@ phases:
 - name: scoop
   duration: 1.2
   arms:
-    right: {frame: start_object, xyz: [0.03, 0, -0.015], stiffness: [60, 60, 60, 500, 1500, 1500]}
+    right: {frame: start_object, xyz: [0.03, 0, -0.015], per_thickness: [0.5, 0, 0],
+            stiffness: [60, 60, 60, 1000, 1500, 1500]}
 - name: resync_2
   duration: 0.1
   arms:
@@ -260,10 +262,13 @@ phases:
   duration: 0.6
   arms:
     right: {frame: start_object, xyz: [0.0285, 0, 0], per_thickness: [0.5, 0, 0]}
+# 5 cm below the spine's top: the covers begin at the spine's axis, so on a thick book the
+# upper 2 cm are its round; a pinch 4 cm down let the thumb ride up onto it (nominal books,
+# benchmarks/grasp.py --n 20 --seed 11 --states binding: 14/20 held at 4 cm, 19/20 at 5 cm).
 - name: descend
   duration: 0.8
   arms:
-    right: {frame: start_object, xyz: [0, 0, -0.05]}
+    right: {frame: start_object, xyz: [0, 0, -0.06]}
 - name: close
   duration: 1.0
   arms:

@@ -279,7 +279,13 @@ def test_book_geometry_profile():
     # Spine bulges beyond the covers at the binding; pages recessed at the fore-edge.
     assert p.spine_center_x() - p.spine_radius == pytest.approx(-w / 2 - p.spine_bulge)
     assert p.pages_x_range()[1] == pytest.approx(w / 2 - p.overhang)
+    # The boards end at the spine's axis: nowhere do they stand out in front of the spine.
+    assert p.boards_x_range() == pytest.approx((p.spine_center_x(), w / 2))
+    thick = BookParams(thickness=0.05)
+    assert thick.boards_x_range()[0] > -thick.width / 2 + 0.02
     text = book_sdf(p)
+    board_size = f"{p.boards_x_range()[1] - p.boards_x_range()[0]:.9g} {p.length:.9g}"
+    assert text.count(f"<box><size>{board_size} ") == 4  # 2 boards, collision + visual
     for name in ("bottom_cover", "top_cover", "pages", "spine"):
         assert f'<collision name="{name}">' in text
     rng = np.random.default_rng(7)
