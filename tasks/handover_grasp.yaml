@@ -7,15 +7,16 @@ description: >-
   Grasp a randomised book by whichever edge faces the robot and pass it to the right hand.
 world:
   object: book
-  # models.book.BookRanges fields: (lo, hi), uniform; small paperbacks to hardcovers
+  # models.book.BookRanges fields: (lo, hi), uniform; from thin paperbacks (1.2 cm, 150 g)
+  # to large, heavy hardcovers (5 cm, 22 x 30 cm, 1.2 kg)
   ranges:
-    width: [0.15, 0.19]
-    length: [0.21, 0.26]
-    thickness: [0.02, 0.04]
+    width: [0.12, 0.22]
+    length: [0.18, 0.30]
+    thickness: [0.012, 0.05]
     cover_thickness: [0.0015, 0.003]
     overhang: [0.003, 0.005]
     spine_radius_fraction: [0.7, 1.0]
-    mass: [0.35, 0.8]
+    mass: [0.15, 1.2]
     mu_cover: [0.35, 0.6]
     mu_pages: [0.25, 0.4]
     mu_spine: [0.35, 0.6]

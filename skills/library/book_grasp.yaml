@@ -42,7 +42,7 @@
 # nominal books: on a thick book the flat bottom face begins at the spine's axis, up to 2.5 cm
 # in from the edge, and a heavy one (~1 kg) stopped the softer push with the tips still on the
 # spine's round underside, from which the retract test pulled them out. Over the wider books
-# (benchmarks/grasp.py with benchmarks/tasks/book_grasp_wide.yaml; README, "Skill hierarchies")
+# (benchmarks/grasp.py --task book_grasp, whose ranges span them; README, "Skill hierarchies")
 # the two books it still drops are both ~1 kg and 20-22 cm wide.
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
 name: book_grasp

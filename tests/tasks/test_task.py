@@ -30,16 +30,20 @@ BENCHMARK_TASKS = sorted((Path(__file__).resolve().parents[2] / "benchmarks" / "
 
 @pytest.mark.parametrize("path", BENCHMARK_TASKS, ids=lambda p: p.stem)
 def test_benchmark_task_variants_load_and_differ_from_their_task_only_in_the_books(path):
-    """benchmarks/tasks/*_wide.yaml: a shipped task on the wider books (its skills, states and
-    learning unchanged; thickness 1.2-5 cm, width 12-22, length 18-30, mass 0.15-1.2 kg)."""
+    """benchmarks/tasks/*_nominal.yaml: a shipped task on the books before its ranges were
+    widened (its skills, states and learning unchanged; thickness 2-4 cm, width 15-19, length
+    21-26, mass 0.35-0.8 kg); the shipped task spans the wider books of the hierarchy issue."""
     variant = load_task(path)
-    base = load_task(path.stem.removesuffix("_wide"))
+    base = load_task(path.stem.removesuffix("_nominal"))
     assert variant.complex_skill == base.complex_skill
     assert variant.state_names == base.state_names
     assert variant.learning == base.learning
-    r = variant.world.ranges
-    assert (r["thickness"], r["width"], r["length"], r["mass"]) == (
-        [0.012, 0.05], [0.12, 0.22], [0.18, 0.30], [0.15, 1.2])
+    wide, narrow = base.world.ranges, variant.world.ranges
+    keys = ("thickness", "width", "length", "mass")
+    assert [wide[k] for k in keys] == [[0.012, 0.05], [0.12, 0.22], [0.18, 0.30], [0.15, 1.2]]
+    assert [narrow[k] for k in keys] == [[0.02, 0.04], [0.15, 0.19], [0.21, 0.26], [0.35, 0.8]]
+    assert {k: v for k, v in narrow.items() if k not in keys} == {
+        k: v for k, v in wide.items() if k not in keys}
 
 
 def _write(tmp_path, text):

@@ -1,11 +1,11 @@
-# book_grasp on the wider books of the skill-hierarchy issue (thickness 1.2-5 cm, width
-# 12-22 cm, length 18-30 cm, mass 0.15-1.2 kg): a benchmark variant to measure how the
-# tabletop grasp, tuned on tasks/book_grasp.yaml's ranges, does outside them
-# (benchmarks/grasp.py --task benchmarks/tasks/book_grasp_wide.yaml).
+# book_grasp on the books it was first tuned and measured on (thickness 2-4 cm, width
+# 15-19 cm, length 21-26 cm, mass 0.35-0.8 kg; tasks/book_grasp.yaml before its ranges
+# were widened): a benchmark variant to compare with the results measured on them
+# (benchmarks/grasp.py --task benchmarks/tasks/book_grasp_nominal.yaml).
 # The paper's book grasp (Hangl et al. 2016, §V-A): the tabletop grasp is taught for the
 # binding facing the robot; the robot learns which sensing action tells the book's
 # orientation and which preparatory skill turns each orientation into that one.
-name: book_grasp_wide
+name: book_grasp_nominal
 description: >-
   Tabletop grasp of a randomised book: brace with the left hand, roll the right hand's
   fingertips under the binding, tip the book up against the left hand and pinch it.
@@ -13,13 +13,13 @@ world:
   object: book
   # models.book.BookRanges fields: (lo, hi), uniform; small paperbacks to hardcovers
   ranges:
-    width: [0.12, 0.22]
-    length: [0.18, 0.30]
-    thickness: [0.012, 0.05]
+    width: [0.15, 0.19]
+    length: [0.21, 0.26]
+    thickness: [0.02, 0.04]
     cover_thickness: [0.0015, 0.003]
     overhang: [0.003, 0.005]
     spine_radius_fraction: [0.7, 1.0]
-    mass: [0.15, 1.2]
+    mass: [0.35, 0.8]
     mu_cover: [0.35, 0.6]
     mu_pages: [0.25, 0.4]
     mu_spine: [0.35, 0.6]
