@@ -43,7 +43,7 @@
 # in from the edge, and a heavy one (~1 kg) stopped the softer push with the tips still on the
 # spine's round underside, from which the retract test pulled them out. Over the wider books
 # (benchmarks/grasp.py --task book_grasp, whose ranges span them; README, "Skill hierarchies")
-# the two books it still drops are both ~1 kg and 20-22 cm wide.
+# all 20 books per state at the binding held (19 of 20 on the former, narrower ranges).
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
 name: book_grasp
 kind: complex
