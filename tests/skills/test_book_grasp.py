@@ -76,3 +76,21 @@ def test_grasp_lifts_a_book_lying_a_few_degrees_off():
     assert r["healthy"]
     assert r["success"], r["reason"]
     assert r["book_z_rise_m"] > 0.05
+
+
+# The thickest, heaviest kind of the task's books (benchmarks/grasp.py --seed 0, book 7):
+# with cover boards running the full width they stood ~1 cm out in front of its spine near
+# the table, the tips pressed the book down and the roll never lifted it; the boards now end
+# at the spine's axis. Its fore-edge (state open) must still fail at the retract test.
+BOOK_THICK = BookParams(width=0.2064, length=0.2977, thickness=0.0488, cover_thickness=0.0029,
+                        overhang=0.0033, spine_radius=0.0168, mass=1.171, mu_cover=0.572,
+                        mu_pages=0.373, mu_spine=0.47)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("state, held", [("binding", True), ("open", False)])
+def test_a_thick_heavy_book_is_lifted_only_at_the_binding(state, held):
+    r = trial(state, BOOK_THICK, noise=(-0.0054, 0.006, 4.24))
+    assert r["healthy"]
+    assert r["success"] == held, r["reason"]
+    assert (r["book_z_rise_m"] > 0.05) == held
