@@ -1,4 +1,4 @@
-"""The complex skill book_grasp on the nominal book: lifts at the binding, not after a half turn.
+"""The complex skill book_grasp: lifts the book at the binding, not after a half turn.
 
 Success is the force-measured reward (tasks.vocabulary.held_reward with the task's
 thresholds); the book's true height is the experimenter's ground truth (tests only).
