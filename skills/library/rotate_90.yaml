@@ -12,6 +12,11 @@
 # hand yaws turning with them. The tips stick where they touch the edges, so the book turns
 # about its centre with them; the squeeze is symmetric, so its centre stays put (mm). Then the
 # tips back off radially, lift and the arms park.
+# Height: the tip centres go 4 mm + half the camera's thickness above the table (14 mm
+# for a 2 cm book, 29 mm for 5 cm; the spheres rest on the table below 1.6 cm). At a fixed
+# 14 mm a thin book's top corner met the 12 mm sphere near its equator, the squeeze
+# lifted the edge and the tips rode onto the cover: 7 of 12 rotations of 1.3-1.8 cm books
+# turned 90 deg, 10 of 12 now; books around 1.3 cm still may not turn.
 #
 # Only the camera is used: the object frame (centre, yaw mod 90); `reobserve` on the first
 # phase re-reads it, so that repeating the phases (rotate_180/270: `repeat`) starts each 90 deg
@@ -31,23 +36,24 @@ phases:
     left: {xyz: [0.019, 0.203, 0.06], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [90, -85, -30, -85, -30, 0, 0]}
     right: {xyz: [0.019, -0.203, 0.06], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [90, 0, 0, -85, -30, -85, -30]}
 - name: lower
-  # tip centres 14 mm above the table
+  # tip centres 4 mm + half the thickness above the table (the 12 mm spheres rest on the table
+  # for books under 1.6 cm), 14 mm for a 2 cm book
   duration: 0.4
   arms:
-    left: {xyz: [0.019, 0.203, 0.014], rpy: [0, 180, 0]}
-    right: {xyz: [0.019, -0.203, 0.014], rpy: [0, 180, 0]}
+    left: {xyz: [0.019, 0.203, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0]}
+    right: {xyz: [0.019, -0.203, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0]}
 - name: squeeze
   # soft springs pull the tips onto the two edges
   duration: 1.0
   arms:
-    left: {xyz: [0.019, 0.088, 0.014], rpy: [0, 180, 0], stiffness: [60, 60, 60, 400, 400, 1500]}
-    right: {xyz: [0.019, -0.088, 0.014], rpy: [0, 180, 0], stiffness: [60, 60, 60, 400, 400, 1500]}
+    left: {xyz: [0.019, 0.088, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0], stiffness: [60, 60, 60, 400, 400, 1500]}
+    right: {xyz: [0.019, -0.088, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0], stiffness: [60, 60, 60, 400, 400, 1500]}
 - name: twirl
   # arcs of +96.5 deg about the book centre
   duration: 3.0
   arms:
-    left: {xyz: [-0.0896, 0.0089, 0.014], rpy: [0, 180, 96.5]}
-    right: {xyz: [0.0853, 0.0288, 0.014], rpy: [0, 180, 96.5]}
+    left: {xyz: [-0.0896, 0.0089, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 96.5]}
+    right: {xyz: [0.0853, 0.0288, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 96.5]}
 - name: settle
   # let the book catch up with the springs
   duration: 0.6
@@ -57,8 +63,8 @@ phases:
 - name: release
   duration: 0.6
   arms:
-    left: {xyz: [-0.2038, -0.0041, 0.014], rpy: [0, 180, 96.5]}
-    right: {xyz: [0.1995, 0.0419, 0.014], rpy: [0, 180, 96.5]}
+    left: {xyz: [-0.2038, -0.0041, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 96.5]}
+    right: {xyz: [0.1995, 0.0419, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 96.5]}
 - name: lift
   duration: 0.4
   arms:
