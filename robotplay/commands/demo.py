@@ -22,6 +22,11 @@ import os
 
 DEMO = {"samples_per_state": 6, "rollouts": 50, "batch": 2, "mode": "supervisor"}
 DEMO_LEARNING = {"h_init": 50.0}
+# book_grasp on 2-4 cm, 15-19 x 21-26 cm books. On the wider books of tasks/book_grasp.yaml
+# (1.2-5 cm, 12-22 x 18-30 cm) 6 books per state train the classifiers too poorly for 50
+# roll-outs: slide 0.58, press 0.71 (dominant, but it mixes binding and open), 0.4 over the
+# last 20, the mapping not learned (commit 7b3aff5).
+DEMO_TASK = "book_grasp_nominal"
 
 
 def add_parser(sub) -> argparse.ArgumentParser:
@@ -39,7 +44,9 @@ def add_parser(sub) -> argparse.ArgumentParser:
                    help="who prepares the database states (default: supervisor, faster)")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, metavar="W",
                    help="parallel simulations (default: the number of cores)")
-    p.add_argument("--task", default="book_grasp", help="task to learn (default book_grasp)")
+    p.add_argument("--task", default=DEMO_TASK,
+                   help=f"task to learn (default {DEMO_TASK}: book_grasp on its former, narrower "
+                        "book ranges)")
     p.add_argument("--robot", choices=["sim", "fake"], default="sim",
                    help="sim (default) or the physics-free fake")
     return p

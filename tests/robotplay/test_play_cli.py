@@ -281,6 +281,8 @@ def test_demo_runs_a_short_play_session(tmp_path, capsys):
     assert main(argv) == 0
     printed = capsys.readouterr().out
     assert f"summary:    {out / 'summary.json'}" in printed and "recording:" in printed
+    # the demo plays book_grasp on its former, narrower books (robotplay/commands/demo.py)
+    assert json.loads((out / "summary.json").read_text())["task"] == "book_grasp_nominal"
 
 
 def test_execute_repeat_evaluates_in_parallel(model, capsys):

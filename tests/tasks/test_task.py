@@ -14,6 +14,7 @@ BOOK = load_task("book_grasp")
 
 def test_shipped_tasks_load_and_round_trip():
     assert "book_grasp" in task_names()
+    assert {p.stem for p in NOMINAL_TASKS} == {"book_grasp_nominal", "handover_grasp_nominal"}
     for name in task_names():
         t = load_task(name)
         assert task_from_dict(t.to_dict()) == t
@@ -24,13 +25,12 @@ def test_shipped_tasks_load_and_round_trip():
     BOOK.world.ranges["mass"][0] = load_task("book_grasp").world.ranges["mass"][0]
 
 
-BENCHMARK_TASKS = sorted((Path(__file__).resolve().parents[2] / "benchmarks" / "tasks")
-                         .glob("*.yaml"))
+NOMINAL_TASKS = sorted((Path(__file__).resolve().parents[2] / "tasks").glob("*_nominal.yaml"))
 
 
-@pytest.mark.parametrize("path", BENCHMARK_TASKS, ids=lambda p: p.stem)
-def test_benchmark_task_variants_load_and_differ_from_their_task_only_in_the_books(path):
-    """benchmarks/tasks/*_nominal.yaml: a shipped task on the books before its ranges were
+@pytest.mark.parametrize("path", NOMINAL_TASKS, ids=lambda p: p.stem)
+def test_nominal_task_variants_differ_from_their_task_only_in_the_books(path):
+    """tasks/*_nominal.yaml: a shipped task on the books before its ranges were
     widened (its skills, states and learning unchanged; thickness 2-4 cm, width 15-19, length
     21-26, mass 0.35-0.8 kg); the shipped task spans the wider books of the hierarchy issue."""
     variant = load_task(path)

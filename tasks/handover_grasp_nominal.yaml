@@ -1,14 +1,16 @@
-# book_grasp on the books it was first tuned and measured on (thickness 2-4 cm, width
-# 15-19 cm, length 21-26 cm, mass 0.35-0.8 kg; tasks/book_grasp.yaml before its ranges
-# were widened): a benchmark variant to compare with the results measured on them
-# (benchmarks/grasp.py --task benchmarks/tasks/book_grasp_nominal.yaml).
-# The paper's book grasp (Hangl et al. 2016, §V-A): the tabletop grasp is taught for the
-# binding facing the robot; the robot learns which sensing action tells the book's
-# orientation and which preparatory skill turns each orientation into that one.
-name: book_grasp_nominal
+# handover_grasp on the books it was first tuned and measured on (thickness 2-4 cm, width
+# 15-19 cm, length 21-26 cm, mass 0.35-0.8 kg; tasks/handover_grasp.yaml before its ranges
+# were widened to 1.2-5 cm, 12-22 x 18-30 cm, 0.15-1.2 kg); the same skills, states and
+# learning. On these books the width/length cue of the slide is unambiguous
+# (the sensing is more accurate), so the 10-minute demo (robotplay demo) plays this
+# variant of book_grasp; results measured before the widening used these ranges.
+# The handover grasp (paper Fig. 6): a second grasp-producing skill that works whatever edge
+# faces the robot (skills/library/handover_grasp.yaml). It stands the book on the edge that
+# faces the robot and the right hand takes it by the opposite one, so how the book is held
+# depends on the state: by the spine only in state open.
+name: handover_grasp_nominal
 description: >-
-  Tabletop grasp of a randomised book: brace with the left hand, roll the right hand's
-  fingertips under the binding, tip the book up against the left hand and pinch it.
+  Grasp a randomised book by whichever edge faces the robot and pass it to the right hand.
 world:
   object: book
   # models.book.BookRanges fields: (lo, hi), uniform; small paperbacks to hardcovers
@@ -33,7 +35,7 @@ states:
 robot_preparation: rotate_90
 sensing: [slide, poke, press]
 preparatory: [rotate_90, rotate_180, rotate_270, flip, nothing]
-complex_skill: book_grasp
+complex_skill: handover_grasp
 requires_grasp: false
 produces_grasp: true
 reward:
@@ -43,9 +45,8 @@ reward:
 # On the robot (paper §V-A): alpha 15; lambda +1000 / -30, gamma 0 as in the simulations.
 learning: {alpha: 15.0, cv_folds: 5, h_init: 200.0, gamma: 0.0, reward_success: 1000.0,
            reward_failure: -30.0, threshold: 0.9, window: 20}
-# The physics-free stand-in (--robot fake): rotations permute the edges, flip leaves the
-# book upside down (the grasp then fails), slide tells all four edges apart, poke only
-# long from short edges, press nothing.
+# The physics-free stand-in (--robot fake): the grasp works from every state and holds the
+# book by the edge that faced away from the robot.
 fake:
   transitions:
     rotate_90: {binding: top, top: open, open: bottom, bottom: binding}
@@ -53,6 +54,6 @@ fake:
     rotate_270: {binding: bottom, top: binding, open: top, bottom: open}
     flip: {binding: upside_down, top: upside_down, open: upside_down, bottom: upside_down}
   sensing: {slide: [0, 1, 2, 3], poke: [0, 1, 0, 1], press: [0, 0, 0, 0]}
-  success_states: [binding]
-  failure: 0.02
-  grips: {binding: spine}  # it holds the book by the binding (skill hierarchies)
+  success_states: [binding, top, open, bottom]
+  failure: 0.05
+  grips: {binding: fore_edge, top: tail, open: spine, bottom: head}
