@@ -68,7 +68,9 @@ def test_press_measures_the_extent_across():
         log = object_frame_log(res.log, res.object_pose)
         ext[yaw] = float(np.median(log["left"]["P"][:, 1] - log["right"]["P"][:, 1]))
     b = BookParams()
-    assert ext[0.0] - ext[90.0] == pytest.approx(b.length - b.width, abs=0.005)
+    # Across the width one tip meets the spine's round (the boards end at its axis), which
+    # the 12 mm tip sphere touches a few mm inside the width: the width reads 5 +- 3 mm short.
+    assert ext[0.0] - ext[90.0] == pytest.approx(b.length - b.width + 0.005, abs=0.003)
     assert ext[90.0] == pytest.approx(ext[270.0], abs=0.0015)
 
 
