@@ -66,10 +66,11 @@ underside the tips need a firmer, deeper scoop (half a thickness more, 1000 N/m)
 flat bottom face carries the book through the retract test, and the pinch goes 5 cm below
 the standing book's top (4 cm let the thumb ride up onto the spine's round).
 
-Known limits: the roll and the scoop rely on friction against the book's weight, so the
-heaviest, widest books (~1 kg, 20-22 cm) can end with the tips too shallow under the binding
-and drop at the retract test, or slip out of the pinch; the skill takes about 32 s of
-simulated time.
+Known limits (65 of 75 wider books held at the binding; README, "Skill hierarchies"): narrow
+books (12-15 cm wide) stand up but the straddling hand pushes them over (its thumb lands on
+the round spine's crest); the heaviest thick books (~1 kg) can end with the tips too shallow
+under the binding and drop at the retract test; the thinnest (~1.4 cm) fail too. The skill
+takes about 32 s of simulated time.
 
 :func:`run_trial` sets up one book in a state (with pose noise), runs the skill and returns
 the force-measured reward plus the experimenter's ground truth (for tests and benchmarks only).

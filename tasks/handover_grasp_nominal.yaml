@@ -1,9 +1,8 @@
 # handover_grasp on the books it was first tuned and measured on (thickness 2-4 cm, width
 # 15-19 cm, length 21-26 cm, mass 0.35-0.8 kg; tasks/handover_grasp.yaml before its ranges
 # were widened to 1.2-5 cm, 12-22 x 18-30 cm, 0.15-1.2 kg); the same skills, states and
-# learning. On these books the width/length cue of the slide is unambiguous
-# (the sensing is more accurate), so the 10-minute demo (robotplay demo) plays this
-# variant of book_grasp; results measured before the widening used these ranges.
+# learning. The handover's results measured before the widening used these ranges
+# (benchmarks/grasp.py --task handover_grasp_nominal compares with them).
 # The handover grasp (paper Fig. 6): a second grasp-producing skill that works whatever edge
 # faces the robot (skills/library/handover_grasp.yaml). It stands the book on the edge that
 # faces the robot and the right hand takes it by the opposite one, so how the book is held
