@@ -8,7 +8,15 @@ from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 from pydrake.systems.framework import BasicVector, LeafSystem
 
 from diagrams.pose import pose_to_vector, vector_to_pose
-from skills.phases import HAND_POSTURES, IDLE_HAND, ArmTarget, Phase, Program, min_jerk
+from skills.phases import (
+    HAND_POSTURES,
+    IDLE_HAND,
+    ArmTarget,
+    Phase,
+    Program,
+    min_jerk,
+    outline_condition,
+)
 
 
 def _slerp(q0: np.ndarray, q1: np.ndarray, s: float) -> np.ndarray:
@@ -236,9 +244,13 @@ class SkillDriver(LeafSystem):
             m.done = True
             return
         phase: Phase = prog.phases[index]
-        m.events.append((phase.name, t))
         if phase.reobserve:
             self._observe(m, context)
+        if not outline_condition(phase.when, m.object_size):
+            m.events.append((f"skip:{phase.name}", t))
+            self._enter(m, index + 1, t, context)
+            return
+        m.events.append((phase.name, t))
         m.pose_from = {a: m.cmd[a].pose.copy() for a in self._arms}
         m.hand_from = {a: m.cmd[a].hand.copy() for a in self._arms}
         m.pose_to, m.hand_to = {}, {}

@@ -12,7 +12,9 @@ edges). A target in the ``object`` frame may be anchored on the camera's outline
 (``anchor``: multiples of its half extents); in ``start_object`` the anchor adds that many
 half extents to the offset. In both, ``per_depth`` and ``per_thickness`` add multiples of the
 outline's depth and thickness to the offset, so one program serves books of different sizes.
-Positions are metres, angles degrees.
+A phase with ``when`` runs only if the outline meets that condition (``deeper`` or ``wider``,
+see :func:`outline_condition`); otherwise the driver passes over it. Positions are metres,
+angles degrees.
 """
 
 import dataclasses as dc
@@ -66,6 +68,22 @@ class ArmTarget:
 
 
 GUARD_SIGNALS = ("force", "tilt")
+# Phase conditions on the camera's outline (extents along the object frame, see ``Phase.when``).
+WHEN_CONDITIONS = ("", "deeper", "wider")
+
+
+def outline_condition(when: str, size) -> bool:
+    """Whether a phase with condition ``when`` runs for an outline of extents ``size`` (object
+    frame: x away from the robot, y along the robot-facing edge): ``deeper``, the outline
+    reaches further away from the robot than along its robot-facing edge; ``wider``, not."""
+    if not when:
+        return True
+    deeper = float(size[0]) > float(size[1])
+    if when == "deeper":
+        return deeper
+    if when == "wider":
+        return not deeper
+    raise ValueError(f"unknown phase condition '{when}' (one of {list(WHEN_CONDITIONS[1:])})")
 
 
 @dc.dataclass
@@ -94,6 +112,9 @@ class Phase:
     # Re-read the camera when this phase starts: the "object" frame of this and later phases
     # is the object's pose now (e.g. the first phase of a repeated push, after the object moved).
     reobserve: bool = False
+    # Run only if the camera's outline meets this condition (see outline_condition; checked
+    # when the phase starts, after any reobserve); "" always runs.
+    when: str = ""
 
 
 @dc.dataclass

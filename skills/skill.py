@@ -12,17 +12,28 @@ from pathlib import Path
 
 from pydrake.common.yaml import yaml_load_typed
 
-from skills.phases import GUARD_SIGNALS, HAND_POSTURES, Phase, Program
+from skills.phases import GUARD_SIGNALS, HAND_POSTURES, WHEN_CONDITIONS, Phase, Program
 
 KINDS = ("sensing", "preparatory", "complex")
 FRAMES = ("world", "object", "item", "start", "start_object")
 
 
 @dc.dataclass
+class Prelude:
+    """Another (shipped) skill whose phases run first, each only if the camera's outline meets
+    ``when`` (see :func:`skills.phases.outline_condition`), e.g. turn the book first when its
+    long side points away from the robot."""
+
+    skill: str = ""
+    when: str = ""
+
+
+@dc.dataclass
 class Skill:
     """A skill: name, kind (sensing / preparatory / complex), grasp flags and its phases.
 
-    ``repeat`` runs the phases that many times (e.g. rotate_180 = two 90° pushes).
+    ``repeat`` runs the phases that many times (e.g. rotate_180 = two 90° pushes); a
+    ``prelude`` runs another skill's phases once before them, under a condition.
     """
 
     name: str = ""
@@ -34,13 +45,21 @@ class Skill:
     # Sensing skills: the arms whose wrist series carry the probe's signal (classifier input).
     probe_arms: list[str] = dc.field(default_factory=lambda: ["left", "right"])
     phases: list[Phase] = dc.field(default_factory=list)
+    prelude: Prelude | None = None
 
     def __post_init__(self):
         validate_skill(self)
 
     def program(self) -> Program:
-        """The phases to run, ``repeat`` times over."""
-        return Program(list(self.phases) * self.repeat)
+        """The phases to run: the prelude's (each under its condition), then this skill's,
+        ``repeat`` times over. An unknown prelude skill raises KeyError naming it."""
+        first: list[Phase] = []
+        if self.prelude is not None:
+            from skills.library import get_skill  # the library loads this module
+
+            first = [dc.replace(p, when=self.prelude.when)
+                     for p in get_skill(self.prelude.skill).program().phases]
+        return Program(first + list(self.phases) * self.repeat)
 
     def run(self, world):
         """Run on ``world`` (the book stays where the skill leaves it)."""
@@ -60,8 +79,16 @@ def validate_skill(s: Skill) -> Skill:
         bad("probe_arms", f"{s.probe_arms} must be a non-empty subset of [left, right]")
     if not 1 <= s.repeat <= 10:
         bad("repeat", f"{s.repeat} not in [1, 10]")
+    if s.prelude is not None:
+        if not s.prelude.skill or s.prelude.skill == s.name:
+            bad("prelude", f"skill '{s.prelude.skill}' must name another skill")
+        if s.prelude.when not in WHEN_CONDITIONS:
+            bad("prelude", f"unknown condition '{s.prelude.when}' "
+                           f"(one of {list(WHEN_CONDITIONS)})")
     for i, ph in enumerate(s.phases):
         where = f"phases[{i}] ({ph.name or 'unnamed'})"
+        if ph.when not in WHEN_CONDITIONS:
+            bad(where, f"unknown condition '{ph.when}' (one of {list(WHEN_CONDITIONS)})")
         if not 0.0 <= ph.duration <= 60.0:
             bad(where, f"duration {ph.duration} not in [0, 60] s")
         for arm, t in ph.arms.items():

@@ -5,8 +5,9 @@
 # (benchmarks/grasp.py --task handover_grasp_nominal compares with them).
 # The handover grasp (paper Fig. 6): a second grasp-producing skill that works whatever edge
 # faces the robot (skills/library/handover_grasp.yaml). It stands the book on the edge that
-# faces the robot and the right hand takes it by the opposite one, so how the book is held
-# depends on the state: by the spine only in state open.
+# faces the robot (after turning it by 90 deg if its long side points away from the robot)
+# and the right hand takes it by the opposite one, so how the book is held depends on the
+# state: by the spine in states open and top, by the fore-edge in binding and bottom.
 name: handover_grasp_nominal
 description: >-
   Grasp a randomised book by whichever edge faces the robot and pass it to the right hand.
@@ -45,7 +46,8 @@ reward:
 learning: {alpha: 15.0, cv_folds: 5, h_init: 200.0, gamma: 0.0, reward_success: 1000.0,
            reward_failure: -30.0, threshold: 0.9, window: 20}
 # The physics-free stand-in (--robot fake): the grasp works from every state and holds the
-# book by the edge that faced away from the robot.
+# book by the edge that faced away from the robot once a book lying with its long side away
+# from the robot (top, bottom) has been turned by +90 deg first, as the skill does.
 fake:
   transitions:
     rotate_90: {binding: top, top: open, open: bottom, bottom: binding}
@@ -55,4 +57,4 @@ fake:
   sensing: {slide: [0, 1, 2, 3], poke: [0, 1, 0, 1], press: [0, 0, 0, 0]}
   success_states: [binding, top, open, bottom]
   failure: 0.05
-  grips: {binding: fore_edge, top: tail, open: spine, bottom: head}
+  grips: {binding: fore_edge, top: spine, open: spine, bottom: fore_edge}

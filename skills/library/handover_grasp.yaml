@@ -1,61 +1,71 @@
 # handover_grasp: a second grasp that works whatever edge faces the robot (paper Fig. 6). The
 # book is squeezed between one fingertip of each hand, lifted so that it hangs, stood up on the
-# edge that faced the robot, and handed over to a right-hand pinch of its top edge, the edge
-# that faced away. Which edge the right hand ends up holding therefore depends on the state:
-# the binding only in state open (tabletop grasp: always the binding).
-# Only the camera (object frame, outline, the face's tilt) and measured forces are used; never
-# which edge is which.
+# edge that faced the robot, gripped at one corner by the left hand while the right hand lets
+# go, and taken from above by a right-hand pinch of its top edge (the edge that faced away).
+# Which edge the right hand ends up holding therefore depends on the state (with the prelude
+# turn below): the spine in states open and top, the fore-edge in binding and bottom (tabletop
+# grasp: always the spine). Only the camera (object frame, outline, the face's tilt) and
+# measured forces are used; never which edge is which.
 #
-#  1. squeeze + hang (as flip): left finger 3 and right finger 1 straight, the other fingers
-#     bent back; the tips squeeze the book's left and right edges (object frame +-y, 14 N of
-#     force control, zero y stiffness) 1.5 cm from the far edge (anchor on the camera's
-#     outline). Lifting 0.27 m makes the book hang from the line through the tips: its centre
-#     of mass swings below it, the robot-facing edge down; the tips' friction holds it 65-90 deg
-#     from level (steeper for the head/tail, whose extent along x is the length).
-#  2. set down + stand up: lower until the left wrist no longer carries the book (guard); the
-#     book stands on its robot-facing edge, leaning away. Both tips move towards the robot,
-#     still squeezing, until the camera sees the face vertical (tilt guard, 89 deg): the book
-#     turns about its bottom edge.
-#  3. hand-off: the right tip becomes a spring at its measured pose (2 mm preload) and the left
-#     squeezes with only 1 N, so that when the right tip backs off (slowly, 2 cm) the left's
-#     push does not slide the standing book along the table; the left then holds it with a
-#     1 mm spring. Larger left forces slid the book off; without a hold it falls.
-#  4. pinch from above (as book_grasp's last step): the right hand goes up, over the book's
-#     top relative to where its tip was (the top is just above the tips), 0.4 of the outline's
-#     half extent towards its own side of the centre (clear of the left hand), comes down with
-#     its thumb until it touches the top (guard), straddles it and closes: fingers on the
-#     robot-side cover, thumb on the far one. The left tip lets go and parks; the right lifts 6 cm and
-#     holds (logged).
+#  0. prelude (rotate_90's phases, run only when the camera's outline reaches further away from
+#     the robot than along its robot-facing edge: the book's long side points away, as in
+#     states top and bottom): turn the book by +90 deg first, so that the squeeze below lands
+#     on the head and the tail, never on the round spine (a fingertip pressing a convex
+#     cylinder slips off it: 0 of 20 held in top and bottom without the turn). The approach
+#     re-reads the camera. Books wider than long are misjudged (about 7 % of the ranges).
+#  1. squeeze + hang: the left hand's outer finger (1) and the right hand's finger 1 straight,
+#     the others bent back; the tips squeeze the book's left and right edges (object frame
+#     +-y, 14 N of force control, zero y stiffness, loaded across the finger so that its joints
+#     carry nothing) 3.4 cm from the far edge, their centres 4 mm + 0.2 thickness above the
+#     table (the 12 mm spheres rest on it for books under 4 cm). The left palm is over the book,
+#     so its thumb and finger 3 are free for step 3. Lifting 0.27 m makes the book hang from
+#     the line through the tips, its robot-facing edge down.
+#  2. set down + stand up: lower until the left wrist no longer carries the book (guard), then
+#     both tips move towards the robot, still squeezing, until the camera sees the face
+#     vertical (tilt guard, 89 deg): the book turns about its bottom edge and stands on it.
+#  3. hand-off: the squeeze softens to 5 N and the right tip becomes a stiff wall (2 mm
+#     preload), the left hand turns 35 deg about its fingertip (vertical axis), which brings its
+#     thumb behind the far cover and its finger 3 in front of the near one; both swing down
+#     opened 20 deg and close: the left hand grips the book's head-top corner (finger 1 on the
+#     end face, thumb and finger 3 across the covers). A book standing on its round spine
+#     cannot stand alone (its centre of mass is far above the spine's radius), a fingertip on
+#     its end cannot hold it, and a support behind one end lets it tip over about the diagonal:
+#     a grip can. Both hands move the book back upright (the softened squeeze let it lean
+#     towards the robot; tilt guard below 91 deg), the left hand stiffens, the right backs off.
+#  4. pinch from above: the right hand opens wide (fingers -30 deg), goes up and over the book,
+#     centred on its mid-plane from where its fingertip squeezed (2.45 cm + 0.3 thickness
+#     towards the robot from it) and 0.3 half-lengths in from its end (clear of the left hand),
+#     comes straight down 22.6 cm (its fingertips end ~6 cm below the top: the tips squeezed
+#     3.4 cm below it; force guard) and closes, stiff again: fingers on the near cover, thumb
+#     on the far one. The left hand opens and leaves; the right lifts 6 cm and holds (logged).
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
-# Known failures (benchmarks/grasp.py --task handover_grasp; README): in states top and bottom
-# one tip squeezes the rounded spine; a point pressing a convex cylinder is laterally unstable
-# beyond the friction angle (a few mm of sideways shift for a 1-2 cm spine radius), so a bump
-# on landing or standing up turns the book about the other tip (top 36 %, bottom 71 %). In
-# state binding the book stands on its spine and tips over during the hand-off (64 %). Idea
-# not tried: squeeze the flat short edges (head and tail) in every state, i.e. along the
-# object frame's x when the camera's outline says the long edges are +-y (a second program).
+# Known failures (benchmarks/grasp.py --task handover_grasp; README, "Skill hierarchies"):
+# books 1.2-1.4 cm thick (the squeezing sphere rides over the edge), short narrow books that
+# hang too flat to stand up.
 name: handover_grasp
 kind: complex
-description: squeeze near the far edge, lift so the book hangs, set it down on its near edge, right hand pinches the top, left lets go
+description: (turn a book lying long side away first) squeeze near the far edge, lift so it hangs, stand it on its near edge, the left hand grips a corner, the right pinches the top
 requires_grasp: false
 produces_grasp: true
+prelude: {skill: rotate_90, when: deeper}
 phases:
 # ---- 1. squeeze near the far edge and lift: the book hangs from the tips ------------------------
 - name: approach
   duration: 1.2
+  reobserve: true
   arms:
-    left: {xyz: [-0.015, 0.203, 0.06], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [0, -85, -30, -85, -30, 0, 0]}
+    left: {xyz: [-0.015, 0.137, 0.06], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [0, 0, 0, -85, -30, -85, -30]}
     right: {xyz: [-0.015, -0.203, 0.06], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [0, 0, 0, -85, -30, -85, -30]}
 - name: lower
   duration: 0.6
   arms:
-    left: {xyz: [-0.015, 0.203, 0.014], anchor: [1, 0, 0], rpy: [0, 180, 0]}
-    right: {xyz: [-0.015, -0.203, 0.014], anchor: [1, 0, 0], rpy: [0, 180, 0]}
+    left: {xyz: [-0.015, 0.137, 0.004], per_thickness: [0, 0, 0.2], anchor: [1, 0, 0], rpy: [0, 180, 0]}
+    right: {xyz: [-0.015, -0.203, 0.004], per_thickness: [0, 0, 0.2], anchor: [1, 0, 0], rpy: [0, 180, 0]}
 - name: squeeze
   duration: 1.0
   arms:
-    left: {xyz: [-0.015, 0.083, 0.014], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
-    right: {xyz: [-0.015, -0.083, 0.014], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+    left: {xyz: [-0.015, 0.017, 0.004], per_thickness: [0, 0, 0.2], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
+    right: {xyz: [-0.015, -0.083, 0.004], per_thickness: [0, 0, 0.2], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
 - name: lift
   duration: 3.0
   arms:
@@ -89,7 +99,49 @@ phases:
   arms:
     left: {hold: true}
     right: {hold: true}
-# ---- 3. hand-off: the right tip lets go, the left tip holds the standing book -------------------
+# ---- 3. hand-off: the left hand turns about its squeezing fingertip and grips the head-top corner --
+- name: soften
+  duration: 0.5
+  arms:
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0]}
+    right: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 5, 0]}
+- name: resync_r0
+  duration: 0.1
+  arms:
+    left: {hold: true}
+    right: {hold: true}
+  guard: {arm: right, axis: 2, above: -1000}
+- name: right_wall
+  duration: 0.3
+  arms:
+    right: {frame: start_object, xyz: [0, 0.002, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+- name: left_yaw
+  duration: 1.0
+  arms:
+    left: {frame: start_object, xyz: [-0.0224, -0.0049, 0], rpy: [0, 0, 35], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0]}
+    right: {hold: true}
+- name: fingers_down
+  duration: 0.8
+  arms:
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0], hand_deg: [0, 0, 0, -20, 0, -20, 0]}
+    right: {hold: true}
+- name: left_grip
+  duration: 1.0
+  arms:
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0], hand_deg: [0, 0, 0, 25, 10, 25, 10]}
+    right: {hold: true}
+- name: restand
+  duration: 1.5
+  arms:
+    left: {frame: start_object, xyz: [0.06, 0, 0], stiffness: [60, 60, 60, 600, 0, 1500], wrench: [0, 0, 0, 0, -5, 0]}
+    right: {frame: start_object, xyz: [0.06, 0, 0], stiffness: [60, 60, 60, 600, 1500, 1500]}
+  guard: {signal: tilt, below: 91.0}
+- name: resync_l
+  duration: 0.1
+  arms:
+    left: {hold: true}
+    right: {hold: true}
+  guard: {arm: left, axis: 2, above: -1000}
 - name: resync_r
   duration: 0.1
   arms:
@@ -97,64 +149,44 @@ phases:
     right: {hold: true}
   guard: {arm: right, axis: 2, above: -1000}
 - name: springs
-  duration: 0.5
-  arms:
-    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -1.0, 0]}
-    right: {frame: start_object, xyz: [0, 0.002, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
-- name: right_release
-  duration: 1.5
-  arms:
-    left: {hold: true}
-    right: {frame: start_object, xyz: [0, -0.02, 0]}
-- name: resync_l
-  duration: 0.1
-  arms:
-    left: {hold: true}
-    right: {hold: true}
-  guard: {arm: left, axis: 2, above: -1000}
-- name: left_spring
   duration: 0.3
   arms:
-    left: {frame: start_object, xyz: [0, -0.001, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
-    right: {hold: true}
-# ---- 4. the right hand pinches the top edge from above; the left lets go ---------------------------
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start_object, xyz: [0, 0.001, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - name: right_out
-  duration: 0.5
+  duration: 0.8
   arms:
-    right: {frame: start_object, xyz: [0, -0.03, 0.0]}
+    left: {hold: true}
+    right: {frame: start_object, xyz: [0, -0.05, 0.0]}
 - name: right_up
   duration: 0.8
   arms:
-    right: {frame: start, xyz: [0, 0, 0.2], hand: open}
+    right: {frame: start, xyz: [0, 0, 0.2], hand_deg: [0, -30, 30, -30, 30, -30, 30]}
 - name: over_top
   duration: 1.0
   arms:
-    right: {frame: start_object, xyz: [-0.045, 0.089, 0], anchor: [0, 0.6, 0]}
-- name: touch_top
-  duration: 2.0
+    right: {frame: start_object, xyz: [-0.0245, 0.089, 0], anchor: [0, 0.3, 0], per_thickness: [-0.3, 0, 0]}
+- name: pre_down
+  duration: 0.3
   arms:
-    right: {frame: start_object, xyz: [0, 0, -0.2], stiffness: [60, 60, 60, 1500, 1500, 400]}
-  guard: {arm: right, axis: 2, above: 0.7}
-- name: clear_top
-  duration: 0.4
+    right: {hold: true}
+- name: down
+  duration: 1.5
   arms:
-    right: {frame: start_object, xyz: [0, 0, 0.01], stiffness: [60, 60, 60, 1500, 1500, 1500]}
-- name: straddle
-  duration: 0.6
-  arms:
-    right: {frame: start_object, xyz: [0.0435, 0, 0]}
-- name: descend
-  duration: 0.8
-  arms:
-    right: {frame: start_object, xyz: [0, 0, -0.05]}
+    right: {frame: start_object, xyz: [0, 0, -0.226], stiffness: [60, 60, 60, 1500, 1500, 400]}
+  guard: {arm: right, axis: 2, above: 3.0}
 - name: close
   duration: 1.0
   arms:
-    right: {frame: start_object, xyz: [0, 0, 0], hand_deg: [0, 30, 30, 30, 30, 30, 30]}
+    right: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [0, 30, 30, 30, 30, 30, 30]}
+- name: left_release
+  duration: 0.6
+  arms:
+    left: {frame: start_object, xyz: [0, 0, 0], hand_deg: [0, 0, 0, -85, -30, -85, -30]}
 - name: left_out
   duration: 0.5
   arms:
-    left: {frame: start_object, xyz: [0, 0.04, 0.0]}
+    left: {frame: start_object, xyz: [0, 0.04, 0.05]}
 - name: left_park
   duration: 0.8
   arms:

@@ -91,7 +91,8 @@ def handover_holds_by_the_spine(doc: dict) -> set[str]:
 def test_execute_a_placement_runs_its_learned_grasp(tree, capsys):
     """Execution runs a learned grasp's own pathway before the lean: the tabletop grasp's
     preparation turns the binding to the robot; the handover grasp's lean can only stand when
-    its preparation left the book in state open (held by the spine)."""
+    its preparation left the book in state open or top (held by the spine: the fake handover
+    turns a top-state book to open first, as the skill does)."""
     runs = []
     for state in ("open", "top", "bottom", "binding"):
         for seed in (3, 4, 5):
@@ -101,7 +102,7 @@ def test_execute_a_placement_runs_its_learned_grasp(tree, capsys):
     assert {r["preparatory"] for r in runs} == {"book_grasp", "handover_grasp"}
     for r in runs:
         if r["preparatory"] == "handover_grasp" and r["success"]:
-            assert r["true_state_after_prep"] == "open"
+            assert r["true_state_after_prep"] in ("open", "top")
         if r["preparatory"] == "book_grasp" and r["success"]:
             assert r["true_state_after_prep"] == "binding"
     assert any(r["success"] for r in runs if r["preparatory"] == "book_grasp")

@@ -1,4 +1,5 @@
-"""SkillDriver guards on their own (fixed inputs, no plant): force and camera-tilt signals."""
+"""SkillDriver guards and phase conditions on their own (fixed inputs, no plant): force and
+camera-tilt signals, phases that run only for a deeper or a wider outline."""
 
 import numpy as np
 import pytest
@@ -7,13 +8,15 @@ from pydrake.systems.analysis import Simulator
 
 from diagrams.pose import pose_to_vector
 from skills.driver import SkillDriver
-from skills.phases import ArmTarget, Guard, Phase, Program
+from skills.phases import ArmTarget, Guard, Phase, Program, outline_condition
 
 START = pose_to_vector(RigidTransform(RollPitchYaw(0, np.pi, 0), [0.5, -0.2, 0.9]))
 
 
-def run(guard: Guard, tilt_deg: float, force_z: float = 0.0, seconds: float = 0.3):
-    """Run a 1 s phase with ``guard`` then a hold; return the memory after ``seconds``."""
+def run(guard: Guard | None, tilt_deg: float, force_z: float = 0.0, seconds: float = 0.3,
+        when: str = "", size=(0.17, 0.24, 0.03)):
+    """Run a 1 s phase with ``guard`` (and condition ``when``) then a hold; return the memory
+    after ``seconds``."""
     driver = SkillDriver(["right"], np.full(6, 100.0))
     sim = Simulator(driver)
     ctx = sim.get_mutable_context()
@@ -21,12 +24,13 @@ def run(guard: Guard, tilt_deg: float, force_z: float = 0.0, seconds: float = 0.
     driver.GetInputPort("right_arm.wrench").FixValue(ctx, [0, 0, 0, 0, 0, force_z])
     driver.GetInputPort("object_pose").FixValue(ctx, [0.58, 0, 0.75, 0])
     driver.GetInputPort("item_pose").FixValue(ctx, np.zeros(4))
-    driver.GetInputPort("object_size").FixValue(ctx, [0.17, 0.24, 0.03])
+    driver.GetInputPort("object_size").FixValue(ctx, list(size))
     driver.GetInputPort("object_tilt").FixValue(ctx, [tilt_deg])
     m = driver.idle_memory({"right": START})
     ctx.get_mutable_abstract_state(0).set_value(m)
     driver.start(ctx, Program([
-        Phase("push", 1.0, {"right": ArmTarget(xyz=[0.1, 0, 0], frame="start")}, guard=guard),
+        Phase("push", 1.0, {"right": ArmTarget(xyz=[0.1, 0, 0], frame="start")}, guard=guard,
+              when=when),
         Phase("after", 1.0, {"right": ArmTarget(hold=True)})]))
     sim.AdvanceTo(seconds)
     return driver.memory(ctx)
@@ -47,3 +51,24 @@ def test_tilt_guard_ignores_the_wrist_and_force_guard_ignores_the_camera():
     # the wrench is in the (pointing-down) hand's frame: +50 N along its z is -50 N in world z
     m = run(Guard(arm="right", axis=2, below=-5.0), 0.0, force_z=50.0)
     assert m.phase == 1 and "guard:push" in [n for n, _ in m.events]
+
+
+@pytest.mark.parametrize("when, size, runs", [
+    ("deeper", (0.17, 0.24, 0.03), False),  # the camera yaw 0: depth 0.17 along x, 0.24 along y
+    ("deeper", (0.30, 0.20, 0.03), True),
+    ("wider", (0.17, 0.24, 0.03), True),
+    ("", (0.30, 0.20, 0.03), True),
+])
+def test_a_phase_runs_only_if_the_outline_meets_its_condition(when, size, runs):
+    m = run(None, 0.0, when=when, size=size)
+    names = [n for n, _ in m.events]
+    assert ("push" in names) is runs and ("skip:push" in names) is not runs
+    assert m.phase == (0 if runs else 1)  # a skipped phase is passed over at once
+    assert bool(m.cmd["right"].pose[4] > START[4] + 1e-4) is runs  # only a run phase moves
+
+
+def test_unknown_condition_is_refused_by_name():
+    assert outline_condition("deeper", [0.3, 0.2, 0.03])
+    assert not outline_condition("deeper", [0.2, 0.2, 0.03])
+    with pytest.raises(ValueError, match="unknown phase condition 'rounder'"):
+        outline_condition("rounder", [0.3, 0.2, 0.03])

@@ -30,6 +30,9 @@ def test_unknown_skill_lists_known():
     ("kind: sensing\n", "no 'name'"),
     ("name: a\nphases:\n- {guard: {signal: smell}}\n", "unknown guard signal 'smell'"),
     ("name: a\nphases:\n- {guard: {signal: tilt, above: 200}}\n", "tilt guard thresholds"),
+    ("name: a\nphases:\n- {when: taller}\n", "unknown condition 'taller'"),
+    ("name: a\nprelude: {skill: a}\n", "must name another skill"),
+    ("name: a\nprelude: {skill: rotate_90, when: rounder}\n", "unknown condition 'rounder'"),
 ])
 def test_bad_skill_yaml(tmp_path, text, msg):
     path = tmp_path / "bad.yaml"
@@ -72,3 +75,27 @@ def test_bad_anchor_is_refused_by_name(tmp_path, target, why):
     f.write_text(yaml.safe_dump(doc))
     with pytest.raises(ValueError, match=why):
         load_skill(f)
+
+
+def test_prelude_runs_the_other_skills_phases_first_under_its_condition(tmp_path):
+    path = tmp_path / "turn_then_poke.yaml"
+    path.write_text("name: turn_then_poke\nkind: complex\n"
+                    "prelude: {skill: rotate_90, when: deeper}\n"
+                    "phases:\n- {name: poke, duration: 0.5}\n")
+    phases = load_skill(path).program().phases
+    turn = get_skill("rotate_90").program().phases
+    assert [p.name for p in phases] == [p.name for p in turn] + ["poke"]
+    assert all(p.when == "deeper" for p in phases[:-1]) and phases[-1].when == ""
+    assert all(p.when == "" for p in turn)  # the other skill itself is unchanged
+
+
+def test_unknown_prelude_skill_is_named_when_the_program_is_built(tmp_path):
+    path = tmp_path / "a.yaml"
+    path.write_text("name: a\nprelude: {skill: levitate}\n")
+    with pytest.raises(KeyError, match="unknown skill 'levitate'"):
+        load_skill(path).program()
+
+
+def test_every_shipped_skill_builds_its_program():
+    for name in skill_names():
+        assert get_skill(name).program().phases, name

@@ -1,0 +1,42 @@
+"""The complex skill handover_grasp: held from a state where the book stands on its round
+spine (the left hand's corner grip) and from one that needs the prelude turn.
+
+Success is the force-measured reward (tasks.vocabulary.held_reward with the task's
+thresholds); the book's true height is the experimenter's ground truth (tests only).
+"""
+
+import pytest
+
+from models.book import BookParams
+from skills.book_grasp import run_trial
+from skills.library import get_skill
+from skills.sampling import ObjectDraw
+from tasks import load_task
+
+TASK = load_task("handover_grasp")
+# A 2.6 cm, 1.08 kg book of the wider ranges (benchmarks/grasp.py --task handover_grasp
+# --seed 0, book 3): longer than wide, so the camera's outline tells its long side.
+BOOK = BookParams(thickness=0.0256, width=0.1522, length=0.2513, mass=1.085)
+
+
+def test_handover_turns_a_book_lying_long_side_away_first():
+    s = get_skill("handover_grasp")
+    assert s.kind == "complex" and s.produces_grasp and not s.requires_grasp
+    assert s.prelude is not None and s.prelude.skill == "rotate_90"
+    phases = s.program().phases
+    n_turn = len(get_skill("rotate_90").program().phases)
+    assert all(p.when == "deeper" for p in phases[:n_turn])
+    assert phases[n_turn].reobserve  # its own first phase re-reads the camera after the turn
+    assert [p.name for p in phases if p.log] == ["lift_book", "hold"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("state", ["binding", "top"])
+def test_handover_lifts_the_book(state):
+    """binding: stood up on its spine, which cannot stand alone; top: the squeeze would meet
+    the spine without the prelude's turn (0 of 20 held before it)."""
+    r = run_trial(TASK, state, ObjectDraw(BOOK, 0.0, 0.0, 0.0))
+    assert r["healthy"]
+    assert r["success"], r["reason"]
+    assert r["median_force_N"] == pytest.approx(BOOK.mass * 9.81, rel=0.25)
+    assert r["book_z_rise_m"] > 0.05  # ground truth: the book left the table
