@@ -39,9 +39,12 @@
 #     3.4 cm below it; force guard) and closes, stiff again: fingers on the near cover, thumb
 #     on the far one. The left hand opens and leaves; the right lifts 6 cm and holds (logged).
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
-# Known failures (benchmarks/grasp.py --task handover_grasp; README, "Skill hierarchies"):
-# books 1.2-1.4 cm thick (the squeezing sphere rides over the edge), short narrow books that
-# hang too flat to stand up.
+# Measured (benchmarks/grasp.py --task handover_grasp and --task handover_grasp_nominal; README,
+# "Skill hierarchies"): 42/80 and 49/80; 87/100 for books from 2.4 cm up that are longer than
+# wide. Known failures: books thinner than ~2.4 cm (the 12 mm sphere, resting on the table,
+# squeezes near the cover's edge of a face thinner than its diameter, and the book slips out
+# when it is set down or stood up), books wider than long (the turn goes the wrong way), short
+# narrow books that hang too flat to stand up, and some pinches of a book standing spine up.
 name: handover_grasp
 kind: complex
 description: (turn a book lying long side away first) squeeze near the far edge, lift so it hangs, stand it on its near edge, the left hand grips a corner, the right pinches the top
