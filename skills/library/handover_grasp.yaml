@@ -30,8 +30,10 @@
 #     end face, thumb and finger 3 across the covers). A book standing on its round spine
 #     cannot stand alone (its centre of mass is far above the spine's radius), a fingertip on
 #     its end cannot hold it, and a support behind one end lets it tip over about the diagonal:
-#     a grip can. Both hands move the book back upright (the softened squeeze let it lean
-#     towards the robot; tilt guard below 91 deg), the left hand stiffens, the right backs off.
+#     a grip can. The left hand stiffens (no more push: with a push it slid the book 8 cm
+#     along the table when the right tip lost the tail during the next move), both hands move
+#     the book back upright (the softened squeeze let it lean towards the robot; tilt guard
+#     below 91 deg), and the right backs off.
 #  4. pinch from above: the right hand opens wide (fingers -30 deg), goes up and over the book,
 #     centred on its mid-plane from where its fingertip squeezed (2.45 cm + 0.3 thickness
 #     towards the robot from it) and 0.3 half-lengths in from its end (clear of the left hand),
@@ -40,7 +42,7 @@
 #     on the far one. The left hand opens and leaves; the right lifts 6 cm and holds (logged).
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
 # Measured (benchmarks/grasp.py --task handover_grasp and --task handover_grasp_nominal; README,
-# "Skill hierarchies"): 42/80 and 49/80; 87/100 for books from 2.4 cm up that are longer than
+# "Skill hierarchies"): 42/80 and 56/80; 94/100 for books from 2.4 cm up that are longer than
 # wide. Known failures: books thinner than ~2.4 cm (the 12 mm sphere, resting on the table,
 # squeezes near the cover's edge of a face thinner than its diameter, and the book slips out
 # when it is set down or stood up), books wider than long (the turn goes the wrong way), short
@@ -133,10 +135,16 @@ phases:
   arms:
     left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0], hand_deg: [0, 0, 0, 25, 10, 25, 10]}
     right: {hold: true}
+- name: resync_lg
+  duration: 0.1
+  arms:
+    left: {hold: true}
+    right: {hold: true}
+  guard: {arm: left, axis: 2, above: -1000}
 - name: restand
   duration: 1.5
   arms:
-    left: {frame: start_object, xyz: [0.06, 0, 0], stiffness: [60, 60, 60, 600, 0, 1500], wrench: [0, 0, 0, 0, -5, 0]}
+    left: {frame: start_object, xyz: [0.06, 0, 0], stiffness: [60, 60, 60, 600, 1500, 1500]}
     right: {frame: start_object, xyz: [0.06, 0, 0], stiffness: [60, 60, 60, 600, 1500, 1500]}
   guard: {signal: tilt, below: 91.0}
 - name: resync_l

@@ -5,18 +5,21 @@ Success is the force-measured reward (tasks.vocabulary.held_reward with the task
 thresholds); the book's true height is the experimenter's ground truth (tests only).
 """
 
+import numpy as np
 import pytest
 
-from models.book import BookParams
 from skills.book_grasp import run_trial
 from skills.library import get_skill
-from skills.sampling import ObjectDraw
+from skills.sampling import draw_object
 from tasks import load_task
 
 TASK = load_task("handover_grasp")
-# A 2.6 cm, 1.08 kg book of the wider ranges (benchmarks/grasp.py --task handover_grasp
-# --seed 0, book 3): longer than wide, so the camera's outline tells its long side.
-BOOK = BookParams(thickness=0.0256, width=0.1522, length=0.2513, mass=1.085)
+
+
+def benchmark_book(seed: int, index: int):
+    """Book ``index`` (with its placement noise) as benchmarks/grasp.py --seed draws it."""
+    rng = np.random.default_rng(seed)
+    return [draw_object(rng, TASK) for _ in range(index + 1)][-1]
 
 
 def test_handover_turns_a_book_lying_long_side_away_first():
@@ -34,9 +37,12 @@ def test_handover_turns_a_book_lying_long_side_away_first():
 @pytest.mark.parametrize("state", ["binding", "top"])
 def test_handover_lifts_the_book(state):
     """binding: stood up on its spine, which cannot stand alone; top: the squeeze would meet
-    the spine without the prelude's turn (0 of 20 held before it)."""
-    r = run_trial(TASK, state, ObjectDraw(BOOK, 0.0, 0.0, 0.0))
+    the spine without the prelude's turn (0 of 20 held before it). The book: 2.6 cm, 1.1 kg,
+    longer than wide (benchmarks/grasp.py --task handover_grasp --seed 0, book 3)."""
+    draw = benchmark_book(0, 3)
+    assert draw.params.thickness == pytest.approx(0.0256, abs=1e-3)
+    r = run_trial(TASK, state, draw)
     assert r["healthy"]
     assert r["success"], r["reason"]
-    assert r["median_force_N"] == pytest.approx(BOOK.mass * 9.81, rel=0.25)
+    assert r["median_force_N"] == pytest.approx(draw.params.mass * 9.81, rel=0.25)
     assert r["book_z_rise_m"] > 0.05  # ground truth: the book left the table
