@@ -50,15 +50,20 @@ class Skill:
     def __post_init__(self):
         validate_skill(self)
 
-    def program(self) -> Program:
-        """The phases to run: the prelude's (each under its condition), then this skill's,
-        ``repeat`` times over. An unknown prelude skill raises KeyError naming it."""
+    def program(self, _chain: tuple[str, ...] = ()) -> Program:
+        """The phases to run: the prelude's (each under its condition, which replaces any the
+        other skill's phases had), then this skill's, ``repeat`` times over. An unknown
+        prelude skill raises KeyError naming it, a cycle of preludes ValueError naming it."""
         first: list[Phase] = []
         if self.prelude is not None:
             from skills.library import get_skill  # the library loads this module
 
+            chain = (*_chain, self.name)
+            if self.prelude.skill in chain:
+                raise ValueError(f"skill '{self.name}': prelude cycle "
+                                 f"{' -> '.join((*chain, self.prelude.skill))}")
             first = [dc.replace(p, when=self.prelude.when)
-                     for p in get_skill(self.prelude.skill).program().phases]
+                     for p in get_skill(self.prelude.skill).program(chain).phases]
         return Program(first + list(self.phases) * self.repeat)
 
     def run(self, world):

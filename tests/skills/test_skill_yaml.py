@@ -99,3 +99,16 @@ def test_unknown_prelude_skill_is_named_when_the_program_is_built(tmp_path):
 def test_every_shipped_skill_builds_its_program():
     for name in skill_names():
         assert get_skill(name).program().phases, name
+
+
+def test_a_prelude_cycle_is_named(tmp_path, monkeypatch):
+    import skills.library as library
+
+    a = tmp_path / "a.yaml"
+    a.write_text("name: a\nprelude: {skill: b}\nphases:\n- {name: pa}\n")
+    b = tmp_path / "b.yaml"
+    b.write_text("name: b\nprelude: {skill: a}\nphases:\n- {name: pb}\n")
+    shipped = {s.name: s for s in (load_skill(a), load_skill(b))}
+    monkeypatch.setattr(library, "_shipped", lambda: shipped)
+    with pytest.raises(ValueError, match="prelude cycle a -> b -> a"):
+        shipped["a"].program()
