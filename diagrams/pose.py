@@ -29,6 +29,12 @@ def rotation_error(R_d: np.ndarray, R: np.ndarray) -> np.ndarray:
 
 
 def yaw_of(X: RigidTransform) -> float:
-    """Heading (rad) of a body's x axis projected on the horizontal plane."""
-    x = X.rotation().matrix()[:, 0]
+    """Heading (rad) of a body's x axis projected on the horizontal plane; when the x axis
+    is steeper than the y axis (e.g. a book stood up on its spine or fore-edge, whose x axis
+    points up or down), the heading of the y axis minus 90°, so that the yaw stays what it
+    was while the body turns about its y axis (and a top-down camera still sees it)."""
+    R = X.rotation().matrix()
+    x, y = R[:, 0], R[:, 1]
+    if np.hypot(x[0], x[1]) < np.hypot(y[0], y[1]):
+        return float(np.arctan2(y[1], y[0]) - np.pi / 2)
     return float(np.arctan2(x[1], x[0]))

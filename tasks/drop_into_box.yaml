@@ -1,7 +1,7 @@
 # Drop into a bin (paper Fig. 6): a placement that needs the book held; orientation does
 # not matter, so either learned grasp serves (skills/library/drop_into_box.yaml; the bin is
-# in the scene models/scenes/bimanual_table_placements.dmd.yaml). The handover grasp's
-# skill is not built yet: on the simulated robot the tabletop grasp alone prepares it.
+# in the scene models/scenes/bimanual_table_placements.dmd.yaml). A grasp joins as a
+# preparatory clip only once its own task is learned.
 name: drop_into_box
 description: >-
   Carry the held book over the bin beside the table and let it fall in.

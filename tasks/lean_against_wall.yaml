@@ -2,8 +2,8 @@
 # (the tabletop grasp's grip), so that the taught motion stands it on its fore-edge; held
 # another way (the handover grasp) it lands on the wrong edge and falls
 # (skills/library/lean_against_wall.yaml; the wall is in the scene
-# models/scenes/bimanual_table_placements.dmd.yaml). The handover grasp's skill is not built
-# yet: on the simulated robot the tabletop grasp alone prepares it.
+# models/scenes/bimanual_table_placements.dmd.yaml). Either learned grasp may prepare it;
+# a grasp joins as a preparatory clip only once its own task is learned.
 name: lean_against_wall
 description: >-
   Carry the held book to the wall board, stand it on its fore-edge against the wall, let go.

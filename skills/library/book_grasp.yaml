@@ -246,11 +246,19 @@ phases:
   duration: 1.4
   arms:
     right: {frame: start_object, xyz: [0, 0, 0.23], hand: open}
-# Find the top of the standing book: the (open) thumb comes down on it from above.
+# Find the top of the standing book: the (open) thumb comes down on it from above. Where is
+# taken from the camera, read again (the standing book's near cover is the frame's origin):
+# the thumb (5.3 cm beyond the TCP along x) over the middle of the spine, 8 cm above the
+# book's top. Placed relative to where the hand had met the near cover, the thumb came down
+# anywhere from the spine's near edge (a tall, thin book was pushed over) to its far one (on a
+# 5 cm book the fingers then landed on the spine). The straddle then takes the thumb 2 cm past
+# the far cover, the fingers stay in front of the near one.
 - name: over_spine
   duration: 0.7
+  reobserve: true
   arms:
-    right: {frame: start_object, xyz: [0.094, 0, 0], per_thickness: [0.5, 0, 0]}
+    right: {frame: object, xyz: [-0.053, 0, 0.08], per_thickness: [0.5, 0, 0],
+            per_depth: [0, 0, 0.5]}
 - name: touch_spine
   duration: 2.0
   arms:
@@ -259,18 +267,20 @@ phases:
 - name: clear_spine
   duration: 0.4
   arms:
-    right: {frame: start_object, xyz: [0, 0, 0.01], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start_object, xyz: [0, 0, 0.02], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - name: straddle
   duration: 0.6
   arms:
-    right: {frame: start_object, xyz: [0.0285, 0, 0], per_thickness: [0.5, 0, 0]}
+    right: {frame: start_object, xyz: [0.02, 0, 0], per_thickness: [0.5, 0, 0]}
 # 5 cm below the spine's top: the covers begin at the spine's axis, so on a thick book the
 # upper 2 cm are its round; a pinch 4 cm down let the thumb ride up onto it (nominal books,
 # benchmarks/grasp.py --n 20 --seed 11 --states binding: 14/20 held at 4 cm, 19/20 at 5 cm).
+# (Cleared 2 cm above the touch, down 7 cm: a 1 cm clearance let the thumb's side push a
+# narrow book over during the straddle.)
 - name: descend
   duration: 0.8
   arms:
-    right: {frame: start_object, xyz: [0, 0, -0.06]}
+    right: {frame: start_object, xyz: [0, 0, -0.07]}
 - name: close
   duration: 1.0
   arms:
