@@ -43,9 +43,9 @@
 # in from the edge, and a heavy one (~1 kg) stopped the softer push with the tips still on the
 # spine's round underside, from which the retract test pulled them out. Over the wider books
 # (benchmarks/grasp.py --task book_grasp, whose ranges span them; README, "Skill hierarchies")
-# 65 of 75 books held at the binding (four samples; 19 of 20 on the former, narrower ranges);
-# narrow books (12-15 cm wide, pushed over by the straddling hand), the heaviest thick ones
-# and the thinnest are the weak part.
+# 69 of 75 books held at the binding (four samples); light, narrow books (under 0.25 kg,
+# ~12.5 cm wide: they ride up on the fingers in the scoop) and the heaviest thick ones are
+# the weak part.
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
 name: book_grasp
 kind: complex
