@@ -31,7 +31,7 @@ sensing: [slide, poke, press]
 preparatory: []  # only the learned grasps (the weigh gate), see grasps
 requires_grasp: true
 produces_grasp: false
-grasps: [book_grasp, handover_grasp]
+grasps: [book_grasp_nominal, handover_grasp_nominal]
 complex_skill: drop_into_box
 reward:
   measure: in_bin

@@ -33,7 +33,7 @@ sensing: [slide, poke, press]
 preparatory: []  # only the learned grasps (the weigh gate), see grasps
 requires_grasp: true
 produces_grasp: false
-grasps: [book_grasp, handover_grasp]
+grasps: [book_grasp_nominal, handover_grasp_nominal]
 complex_skill: lean_against_wall
 reward:
   measure: stands_at_wall

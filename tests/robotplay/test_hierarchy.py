@@ -28,12 +28,14 @@ def tree(tmp_path_factory):
 
 def test_grasps_are_learned_first_and_join_the_placements(tree):
     doc = json.loads((tree / "hierarchy.json").read_text())
-    assert list(doc["tasks"]) == ["book_grasp", "handover_grasp", "lean_against_wall",
-                                  "drop_into_box"]
+    # the placements' grasp tasks: the grasps on the books the placements draw
+    assert list(doc["tasks"]) == ["book_grasp_nominal", "handover_grasp_nominal",
+                                  "lean_against_wall", "drop_into_box"]
     assert (tree / "hierarchy.png").is_file()
     for name in doc["tasks"]:
         assert (tree / name / "experiment.sqlite").is_file()
-    assert doc["tasks"]["book_grasp"]["learned"] and doc["tasks"]["handover_grasp"]["learned"]
+    assert doc["tasks"]["book_grasp_nominal"]["learned"]
+    assert doc["tasks"]["handover_grasp_nominal"]["learned"]
     lean = doc["tasks"]["lean_against_wall"]
     # The tabletop grasp holds the book by its binding from every state; the handover grasp
     # by the edge that faces away after its own preparation (the binding only where that
@@ -68,7 +70,7 @@ def test_a_placement_rollout_weighs_then_runs_a_learned_grasp_pathway(tree):
 
 def test_running_again_reuses_finished_tasks(tree):
     before = {n: ExperimentStore.open(tree / n).n_rollouts() for n in
-              ("book_grasp", "lean_against_wall")}
+              ("book_grasp_nominal", "lean_against_wall")}
     doc0 = json.loads((tree / "hierarchy.json").read_text())
     reports = {n: (tree / n / "summary.json").stat().st_mtime_ns for n in before}
     assert hierarchy(tree) == 0
@@ -82,9 +84,9 @@ def test_running_again_reuses_finished_tasks(tree):
 def handover_holds_by_the_spine(doc: dict) -> set[str]:
     """States from which the fake handover grasp's learned pathway holds the book by the spine
     (its preparation, by the task's fake transitions, ends in state open)."""
-    task = load_task("handover_grasp")
+    task = load_task("handover_grasp_nominal")
     moves = task.fake.transitions
-    prep = doc["tasks"]["handover_grasp"]["learned_mapping"]
+    prep = doc["tasks"]["handover_grasp_nominal"]["learned_mapping"]
     return {s for s, p in prep.items() if moves.get(p, {}).get(s, s) == "open"}
 
 
@@ -111,7 +113,7 @@ def test_execute_a_placement_runs_its_learned_grasp(tree, capsys):
 def test_a_new_task_can_start_with_another_sessions_database(tree, tmp_path, capsys):
     out = tmp_path / "lean_only"
     out.mkdir()
-    for grasp in ("book_grasp", "handover_grasp"):  # finished grasps are reused
+    for grasp in ("book_grasp_nominal", "handover_grasp_nominal"):  # finished: reused
         (out / grasp).symlink_to(tree / grasp)
     argv = ["hierarchy", "--goal", "lean_against_wall", *ARGS, "--out", str(out)]
     source = tree / "drop_into_box"  # the same book world, states, sensing and sizes
@@ -186,20 +188,20 @@ class _ConstantClassifier:
 
 def test_a_grasp_whose_skill_is_missing_is_skipped_and_the_goal_uses_the_other(
         tmp_path, monkeypatch):
-    """On the simulated robot the handover grasp's skill does not exist yet: the hierarchy
-    says so and goes on with the tabletop grasp (the fake robot stands in here, its library
-    check told that the handover skill is missing)."""
+    """A grasp whose skill is not in the library (here: the library check is told that the
+    handover skill is missing): the hierarchy says so and goes on with the tabletop grasp."""
     import robotplay.hierarchy as h
 
     real = h._missing_skills
 
     def missing(kind, task):
-        return ["handover_grasp"] if task.name == "handover_grasp" else real(kind, task)
+        return (["handover_grasp"] if task.name == "handover_grasp_nominal"
+                else real(kind, task))
 
     monkeypatch.setattr(h, "_missing_skills", missing)
     assert main(["hierarchy", "--goal", "drop_into_box", *ARGS, "--out", str(tmp_path)]) == 0
     doc = json.loads((tmp_path / "hierarchy.json").read_text())
-    assert "not in the skill library" in doc["tasks"]["handover_grasp"]["skipped"]
+    assert "not in the skill library" in doc["tasks"]["handover_grasp_nominal"]["skipped"]
     with ExperimentStore.open(tmp_path / "drop_into_box") as store:
         assert store.get_meta("joined") == ["book_grasp"]
     assert set(doc["tasks"]["drop_into_box"]["learned_mapping"].values()) == {"book_grasp"}
