@@ -57,4 +57,8 @@ fake:
   sensing: {slide: [0, 1, 2, 3], poke: [0, 1, 0, 1], press: [0, 0, 0, 0]}
   success_states: [binding, top, open, bottom]
   failure: 0.05
-  grips: {binding: fore_edge, top: spine, open: spine, bottom: fore_edge}
+  # Its pinch from above holds the book off-centre (its fingertips 6 cm below the top, near
+  # one end): a grip of its own, by whichever edge it pinches, that no placement's taught
+  # stand-up accepts (on the simulated robot the lean fell 11 of 11 times with it).
+  grips: {binding: fore_edge_off_centre, top: spine_off_centre, open: spine_off_centre,
+          bottom: fore_edge_off_centre}

@@ -8,7 +8,6 @@ import pytest
 
 from robotplay.cli import main
 from robotplay.store import ExperimentStore
-from tasks import load_task
 
 ARGS = ["--robot", "fake", "--samples-per-state", "5", "--rollouts", "60", "--seed", "2",
         "--quiet", "--no-record"]
@@ -38,12 +37,9 @@ def test_grasps_are_learned_first_and_join_the_placements(tree):
     assert doc["tasks"]["handover_grasp_nominal"]["learned"]
     lean = doc["tasks"]["lean_against_wall"]
     # The tabletop grasp holds the book by its binding from every state; the handover grasp
-    # by the edge that faces away after its own preparation (the binding only where that
-    # ends in state open), so lean succeeds more often with the tabletop grasp. (Which grasp
-    # lean's 60 roll-outs end up preferring per state is left to the learner.)
-    mapping = lean["learned_mapping"]
-    spine = handover_holds_by_the_spine(doc)
-    assert set(mapping) - spine  # (some state where only the tabletop grasp serves)
+    # off-centre (a grip no lean stands from), so lean learns the tabletop grasp everywhere
+    # (the paper's Fig. 6), the drop either.
+    assert set(lean["learned_mapping"].values()) == {"book_grasp"}
     for probs in lean["probabilities"].values():
         assert set(probs) == {"book_grasp", "handover_grasp"}  # the gate: grasps only
     with ExperimentStore.open(tree / "lean_against_wall") as store:
@@ -81,33 +77,30 @@ def test_running_again_reuses_finished_tasks(tree):
         assert ExperimentStore.open(tree / n).n_rollouts() == k
 
 
-def handover_holds_by_the_spine(doc: dict) -> set[str]:
-    """States from which the fake handover grasp's learned pathway holds the book by the spine
-    (its preparation, by the task's fake transitions, ends in state open)."""
-    task = load_task("handover_grasp_nominal")
-    moves = task.fake.transitions
-    prep = doc["tasks"]["handover_grasp_nominal"]["learned_mapping"]
-    return {s for s, p in prep.items() if moves.get(p, {}).get(s, s) == "open"}
-
-
-def test_execute_a_placement_runs_its_learned_grasp(tree, capsys):
-    """Execution runs a learned grasp's own pathway before the lean: the tabletop grasp's
-    preparation turns the binding to the robot; the handover grasp's lean can only stand when
-    its preparation left the book in state open or top (held by the spine: the fake handover
-    turns a top-state book to open first, as the skill does)."""
+def _executions(tree, goal: str, capsys, *extra: str) -> list[dict]:
     runs = []
     for state in ("open", "top", "bottom", "binding"):
         for seed in (3, 4, 5):
-            assert main(["execute", "--model", str(tree / "lean_against_wall"), "--state",
-                         state, "--seed", str(seed), "--json"]) == 0
+            assert main(["execute", "--model", str(tree / goal), "--state", state, "--seed",
+                         str(seed), "--json", *extra]) == 0
             runs.append(json.loads(capsys.readouterr().out))
-    assert {r["preparatory"] for r in runs} == {"book_grasp", "handover_grasp"}
-    for r in runs:
-        if r["preparatory"] == "handover_grasp" and r["success"]:
-            assert r["true_state_after_prep"] in ("open", "top")
+    return runs
+
+
+def test_execute_a_placement_runs_its_learned_grasp(tree, capsys):
+    """Execution runs a learned grasp's own pathway before the placement: the tabletop
+    grasp's preparation turns the binding to the robot; the fake handover grasp's
+    off-centre pinch never lets the lean stand (as on the simulated robot), while the drop
+    takes either grasp."""
+    lean = _executions(tree, "lean_against_wall", capsys)
+    assert any(r["success"] for r in lean if r["preparatory"] == "book_grasp")
+    for r in lean:
         if r["preparatory"] == "book_grasp" and r["success"]:
             assert r["true_state_after_prep"] == "binding"
-    assert any(r["success"] for r in runs if r["preparatory"] == "book_grasp")
+        if r["preparatory"] == "handover_grasp":
+            assert not r["success"]
+    drop = _executions(tree, "drop_into_box", capsys, "--greedy")  # its mapping uses both
+    assert {r["preparatory"] for r in drop if r["success"]} == {"book_grasp", "handover_grasp"}
 
 
 def test_a_new_task_can_start_with_another_sessions_database(tree, tmp_path, capsys):
