@@ -64,7 +64,7 @@ def test_unknown_box_state_names_the_known_ones():
 
 def test_hierarchy_tasks_name_their_grasps():
     lean = load_task("lean_against_wall")
-    assert lean.requires_grasp and lean.grasps == ["book_grasp", "handover_grasp"]
+    assert lean.requires_grasp and lean.grasps == ["book_grasp_nominal", "handover_grasp_nominal"]
     assert lean.preparatory == [] and "(learned)" in lean.summary_line()
     doc = lean.to_dict()
     doc["grasps"] = []
