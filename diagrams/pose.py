@@ -36,5 +36,5 @@ def yaw_of(X: RigidTransform) -> float:
     R = X.rotation().matrix()
     x, y = R[:, 0], R[:, 1]
     if np.hypot(x[0], x[1]) < np.hypot(y[0], y[1]):
-        return float(np.arctan2(y[1], y[0]) - np.pi / 2)
+        return float(np.arctan2(-y[0], y[1]))  # y's heading - 90°, in [-π, π]
     return float(np.arctan2(x[1], x[0]))
