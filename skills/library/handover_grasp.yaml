@@ -64,13 +64,13 @@ phases:
 - name: lower
   duration: 0.6
   arms:
-    left: {xyz: [-0.015, 0.137, 0.004], per_thickness: [0, 0, 0.2], anchor: [1, 0, 0], rpy: [0, 180, 0]}
-    right: {xyz: [-0.015, -0.203, 0.004], per_thickness: [0, 0, 0.2], anchor: [1, 0, 0], rpy: [0, 180, 0]}
+    left: {xyz: [-0.015, 0.137, -0.006], per_thickness: [0, 0, 0.4], anchor: [1, 0, 0], rpy: [0, 180, 0]}
+    right: {xyz: [-0.015, -0.203, -0.006], per_thickness: [0, 0, 0.4], anchor: [1, 0, 0], rpy: [0, 180, 0]}
 - name: squeeze
   duration: 1.0
   arms:
-    left: {xyz: [-0.015, 0.017, 0.004], per_thickness: [0, 0, 0.2], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
-    right: {xyz: [-0.015, -0.083, 0.004], per_thickness: [0, 0, 0.2], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+    left: {xyz: [-0.015, 0.017, -0.006], per_thickness: [0, 0, 0.4], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
+    right: {xyz: [-0.015, -0.083, -0.006], per_thickness: [0, 0, 0.4], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
 - name: lift
   duration: 3.0
   arms:
@@ -81,6 +81,12 @@ phases:
   arms:
     left: {hold: true}
     right: {hold: true}
+- name: tip_up
+  duration: 1.5
+  arms:
+    left: {frame: start, xyz: [0, 0, 0], rpy: [0, -25, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
+    right: {frame: start, xyz: [0, 0, 0], rpy: [0, -25, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+  guard: {signal: tilt, above: 78.0}
 # ---- 2. set it down on its robot-facing edge, stand it up (camera tilt guard) -------------------
 - name: set_down
   duration: 3.0
@@ -176,7 +182,8 @@ phases:
 - name: over_top
   duration: 1.0
   arms:
-    right: {frame: start_object, xyz: [-0.0245, 0.089, 0], anchor: [0, 0.3, 0], per_thickness: [-0.3, 0, 0]}
+    right: {frame: object, xyz: [-0.056, 0.05, 0.115], anchor: [0, -1, 0], per_thickness: [0.5, 0, 0], per_depth: [0, 0, 0.5]}
+  reobserve: true
 - name: pre_down
   duration: 0.3
   arms:

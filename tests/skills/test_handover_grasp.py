@@ -14,12 +14,13 @@ from skills.sampling import draw_object
 from tasks import load_task
 
 TASK = load_task("handover_grasp")
+NOMINAL = load_task("handover_grasp_nominal")
 
 
-def benchmark_book(seed: int, index: int):
+def benchmark_book(seed: int, index: int, task=TASK):
     """Book ``index`` (with its placement noise) as benchmarks/grasp.py --seed draws it."""
     rng = np.random.default_rng(seed)
-    return [draw_object(rng, TASK) for _ in range(index + 1)][-1]
+    return [draw_object(rng, task) for _ in range(index + 1)][-1]
 
 
 def test_handover_turns_a_book_lying_long_side_away_first():
@@ -31,6 +32,15 @@ def test_handover_turns_a_book_lying_long_side_away_first():
     assert all(p.when == "deeper" for p in phases[:n_turn])
     assert phases[n_turn].reobserve  # its own first phase re-reads the camera after the turn
     assert [p.name for p in phases if p.log] == ["lift_book", "hold"]
+
+
+def test_handover_rolls_the_hanging_book_up_and_pinches_where_the_camera_sees_it():
+    phases = {p.name: p for p in get_skill("handover_grasp").program().phases}
+    tip = phases["tip_up"]  # both hands pitch about the fingertip line until the face is steep
+    assert tip.guard.signal == "tilt" and tip.guard.above < phases["stand_up"].guard.above
+    assert tip.arms["left"].rpy == tip.arms["right"].rpy and tip.arms["left"].rpy[1] < 0
+    over = phases["over_top"]  # the pinch follows the standing book's pose, not the hand's
+    assert over.reobserve and over.arms["right"].frame == "object"
 
 
 @pytest.mark.slow
@@ -46,3 +56,17 @@ def test_handover_lifts_the_book(state):
     assert r["success"], r["reason"]
     assert r["median_force_N"] == pytest.approx(draw.params.mass * 9.81, rel=0.25)
     assert r["book_z_rise_m"] > 0.05  # ground truth: the book left the table
+
+
+@pytest.mark.slow
+def test_handover_lifts_a_thin_light_narrow_book():
+    """A 2.25 cm, 0.42 kg, 15.3 cm wide book (benchmarks/grasp.py --task
+    handover_grasp_nominal --seed 0, book 17): it hung at 58 deg, landed flatter and was
+    pushed along the table instead of standing up before the hands rolled it upright."""
+    draw = benchmark_book(0, 17, NOMINAL)
+    assert draw.params.thickness == pytest.approx(0.0225, abs=1e-3)
+    assert draw.params.mass == pytest.approx(0.42, abs=0.01)
+    r = run_trial(NOMINAL, "binding", draw)
+    assert r["healthy"]
+    assert r["success"], r["reason"]
+    assert r["book_z_rise_m"] > 0.05
