@@ -31,8 +31,8 @@ lint: $(STAMP)
 recordings: $(STAMP)
 	$(PY) tools/record_skills.py --task book_grasp --task handover_grasp --task box_place:1 --out $(OUT)/recordings --workers 2
 	@mkdir -p $(OUT)/recordings/hierarchy
-	$(VENV)/bin/robotplay execute --model benchmarks/results/hierarchy_s10_r60_k2/drop_into_box --state open --seed 1 --greedy --record $(OUT)/recordings/hierarchy/drop_into_box.html
-	$(VENV)/bin/robotplay execute --model benchmarks/results/hierarchy_s10_r60_k2/lean_against_wall --state top --seed 1 --greedy --record $(OUT)/recordings/hierarchy/lean_against_wall.html
+	$(VENV)/bin/robotplay execute --model benchmarks/results/hierarchy_handover_s10_r60_k2/drop_into_box --state open --seed 1 --greedy --record $(OUT)/recordings/hierarchy/drop_into_box.html
+	$(VENV)/bin/robotplay execute --model benchmarks/results/hierarchy_handover_s10_r60_k2/lean_against_wall --state top --seed 1 --greedy --record $(OUT)/recordings/hierarchy/lean_against_wall.html
 
 bench: $(STAMP)
 	for b in benchmarks/*.py; do $(PY) $$b || exit 1; done
