@@ -16,10 +16,18 @@
 #  1. squeeze + hang: the left hand's outer finger (1) and the right hand's finger 1 straight,
 #     the others bent back; the tips squeeze the book's left and right edges (object frame
 #     +-y, 14 N of force control, zero y stiffness, loaded across the finger so that its joints
-#     carry nothing) 3.4 cm from the far edge, their centres 4 mm + 0.2 thickness above the
-#     table (the 12 mm spheres rest on it for books under 4 cm). The left palm is over the book,
-#     so its thumb and finger 3 are free for step 3. Lifting 0.27 m makes the book hang from
-#     the line through the tips, its robot-facing edge down.
+#     carry nothing) 3.4 cm from the far edge. The TCP goes to -6 mm + 0.4 thickness; the
+#     fingertip sphere's centre sits ~1 cm above the TCP, so it is at mid-thickness on a 4 cm
+#     book and rests on the table (its 12 mm radius) on books under ~2.4 cm. (At 4 mm + 0.2
+#     thickness the spheres met the top board's edge, a few mm below the top face of a thin
+#     book, and slid off it towards the robot while the book was stood up.) The left palm is
+#     over the book, so its thumb and finger 3 are free for step 3. Lifting 0.27 m makes the
+#     book hang from the line through the tips, its robot-facing edge down.
+#  1b. tip up: both hands pitch by up to 25 deg about the fingertip line until the camera sees
+#     the face 78 deg steep (tilt guard); the book, held by sticking friction, turns with the
+#     tips. Friction at the tips holds a light, narrow book where it stops swinging (54-59 deg
+#     for 0.4 kg, 15 cm wide books); it then landed flatter still, and the stand-up push slid
+#     it along the table instead of turning it up.
 #  2. set down + stand up: lower until the left wrist no longer carries the book (guard), then
 #     both tips move towards the robot, still squeezing, until the camera sees the face
 #     vertical (tilt guard, 89 deg): the book turns about its bottom edge and stands on it.
@@ -34,22 +42,25 @@
 #     along the table when the right tip lost the tail during the next move), both hands move
 #     the book back upright (the softened squeeze let it lean towards the robot; tilt guard
 #     below 91 deg), and the right backs off.
-#  4. pinch from above: the right hand opens wide (fingers -30 deg), goes up and over the book,
-#     centred on its mid-plane from where its fingertip squeezed (2.45 cm + 0.3 thickness
-#     towards the robot from it) and 0.3 half-lengths in from its end (clear of the left hand),
-#     comes straight down 22.6 cm (its fingertips end ~6 cm below the top: the tips squeezed
-#     3.4 cm below it; force guard) and closes, stiff again: fingers on the near cover, thumb
-#     on the far one. The left hand opens and leaves; the right lifts 6 cm and holds (logged).
+#  4. pinch from above: the right hand opens wide (fingers -30 deg), goes up and over the
+#     standing book where the camera sees it now (re-read: its heading too, for a thin book
+#     can turn by up to 30 deg about the vertical while the left hand grips), over its
+#     mid-plane and 5 cm in from its end, so that finger 3 is on the book (placed from its own
+#     squeezing fingertip, the hand had finger 3 past the end and pinched with finger 1 against
+#     the thumb, which do not oppose each other), comes straight down 22.6 cm (force guard) and
+#     closes, stiff again: fingers on one cover, thumb on the other. The left hand opens and
+#     leaves; the right lifts 6 cm and holds (logged).
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
-# Measured (benchmarks/grasp.py --task handover_grasp and --task handover_grasp_nominal; README,
-# "Skill hierarchies"): 42/80 and 56/80; 94/100 for books from 2.4 cm up that are longer than
-# wide. Known failures: books thinner than ~2.4 cm (the 12 mm sphere, resting on the table,
-# squeezes near the cover's edge of a face thinner than its diameter, and the book slips out
-# when it is set down or stood up), books wider than long (the turn goes the wrong way), short
-# narrow books that hang too flat to stand up, and some pinches of a book standing spine up.
+# Measured (benchmarks/grasp.py --task handover_grasp_nominal --n 20 --seed 0; README, "Skill
+# hierarchies"): 78/80 (binding 20, top 19, open 19, bottom 20; before the three changes
+# above 56/80). On the wider books (--task handover_grasp) 45/80 (before 42/80); 44/48 for
+# books from 1.8 cm up that are longer than wide. Known failures: books thinner than ~1.8 cm
+# (the 12 mm sphere, resting on the table, meets the cover boards' edges, not the page block,
+# and the book slips out of the tips), books wider than long or nearly square (the outline
+# points the turn the wrong way, or cannot tell, and a tip squeezes the round spine).
 name: handover_grasp
 kind: complex
-description: (turn a book lying long side away first) squeeze near the far edge, lift so it hangs, stand it on its near edge, the left hand grips a corner, the right pinches the top
+description: (turn a book lying long side away first) squeeze near the far edge, lift so it hangs, roll it up between the tips, stand it on its near edge, the left hand grips a corner, the right pinches the top
 requires_grasp: false
 produces_grasp: true
 prelude: {skill: rotate_90, when: deeper}
