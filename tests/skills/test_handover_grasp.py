@@ -1,5 +1,6 @@
 """The complex skill handover_grasp: held from a state where the book stands on its round
-spine (the left hand's corner grip) and from one that needs the prelude turn.
+spine (the left hand's corner grip), from one that needs the prelude turn, and a thin, light
+book that hangs too flat to stand up unless the hands roll it up.
 
 Success is the force-measured reward (tasks.vocabulary.held_reward with the task's
 thresholds); the book's true height is the experimenter's ground truth (tests only).
