@@ -55,9 +55,9 @@
 # hierarchies"): 78/80 (binding 20, top 19, open 19, bottom 20; before the three changes
 # above 56/80). On the wider books (--task handover_grasp) 45/80 (before 42/80); 44/48 for
 # books from 1.8 cm up that are longer than wide. Known failures: books thinner than ~1.8 cm
-# (the 12 mm sphere, resting on the table, meets the cover boards' edges, not the page block,
-# and the book slips out of the tips), books wider than long or nearly square (the outline
-# points the turn the wrong way, or cannot tell, and a tip squeezes the round spine).
+# (the thinnest stand up but turn about the vertical when the left hand's corner grip closes;
+# a light, narrow one still hangs too flat), books wider than long or nearly square (the
+# outline points the turn the wrong way, or cannot tell, and a tip squeezes the round spine).
 name: handover_grasp
 kind: complex
 description: (turn a book lying long side away first) squeeze near the far edge, lift so it hangs, roll it up between the tips, stand it on its near edge, the left hand grips a corner, the right pinches the top
