@@ -12,8 +12,9 @@ edges). A target in the ``object`` frame may be anchored on the camera's outline
 (``anchor``: multiples of its half extents); in ``start_object`` the anchor adds that many
 half extents to the offset. In both, ``per_depth`` and ``per_thickness`` add multiples of the
 outline's depth and thickness to the offset, so one program serves books of different sizes.
-A phase with ``when`` runs only if the outline meets that condition (``deeper`` or ``wider``,
-see :func:`outline_condition`); otherwise the driver passes over it. Positions are metres,
+A phase with ``when`` runs only if the outline meets that condition (``deeper``, ``wider``,
+``thinner:<m>``, ``thicker:<m>``, see :func:`outline_condition`); otherwise the driver passes
+over it. Positions are metres,
 angles degrees.
 """
 
@@ -68,28 +69,51 @@ class ArmTarget:
 
 
 GUARD_SIGNALS = ("force", "tilt")
-# Phase conditions on the camera's outline (extents along the object frame, see ``Phase.when``).
+# Phase conditions on the camera's outline (extents along the object frame, see ``Phase.when``):
+# these names, or "thinner:<m>" / "thicker:<m>" with a thickness in metres.
 WHEN_CONDITIONS = ("", "deeper", "wider")
+THICKNESS_CONDITIONS = ("thinner", "thicker")
+
+
+def condition_error(when: str) -> str:
+    """Why ``when`` is not a phase condition ("" if it is one)."""
+    if when in WHEN_CONDITIONS:
+        return ""
+    kind, sep, value = when.partition(":")
+    if kind in THICKNESS_CONDITIONS and sep:
+        try:
+            metres = float(value)
+        except ValueError:
+            metres = float("nan")
+        if 0.0 < metres <= 0.2:
+            return ""
+        return f"condition '{when}': the thickness must be in (0, 0.2] m"
+    return (f"unknown phase condition '{when}' (one of {list(WHEN_CONDITIONS[1:])}, "
+            f"'thinner:<m>' or 'thicker:<m>')")
 
 
 def outline_condition(when: str, size) -> bool:
     """Whether a phase with condition ``when`` runs for an outline of extents ``size`` (object
-    frame: x away from the robot, y along the robot-facing edge): ``deeper``, the outline
-    reaches further away from the robot than along its robot-facing edge; ``wider``, not."""
+    frame: x away from the robot, y along the robot-facing edge, z up): ``deeper``, the outline
+    reaches further away from the robot than along its robot-facing edge; ``wider``, not;
+    ``thinner:0.025``, its height (a lying book's thickness) is below 2.5 cm; ``thicker:0.025``,
+    not. The outline is the one last observed (the skill's start or a later ``reobserve``)."""
+    error = condition_error(when)
+    if error:
+        raise ValueError(error)
     if not when:
         return True
-    deeper = float(size[0]) > float(size[1])
-    if when == "deeper":
-        return deeper
-    if when == "wider":
-        return not deeper
-    raise ValueError(f"unknown phase condition '{when}' (one of {list(WHEN_CONDITIONS[1:])})")
+    if when in ("deeper", "wider"):
+        return (float(size[0]) > float(size[1])) == (when == "deeper")
+    kind, _, value = when.partition(":")
+    return (float(size[2]) < float(value)) == (kind == "thinner")
 
 
 @dc.dataclass
 class Guard:
     """End a phase early when a measurement crosses a threshold: ``signal`` ``force``, an arm's
-    wrist force along a world axis (N); ``tilt``, the camera's slant of the object's face from
+    wrist force along a world axis (N; ``arm: both``, the two wrists' forces summed, e.g. the
+    weight the hands carry together); ``tilt``, the camera's slant of the object's face from
     level (deg; 0 lying, 90 standing on an edge; ``arm`` and ``axis`` unused)."""
 
     arm: str = "right"

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from pydrake.common.yaml import yaml_load_typed
 
-from skills.phases import GUARD_SIGNALS, HAND_POSTURES, WHEN_CONDITIONS, Phase, Program
+from skills.phases import GUARD_SIGNALS, HAND_POSTURES, Phase, Program, condition_error
 
 KINDS = ("sensing", "preparatory", "complex")
 FRAMES = ("world", "object", "item", "start", "start_object")
@@ -87,13 +87,12 @@ def validate_skill(s: Skill) -> Skill:
     if s.prelude is not None:
         if not s.prelude.skill or s.prelude.skill == s.name:
             bad("prelude", f"skill '{s.prelude.skill}' must name another skill")
-        if s.prelude.when not in WHEN_CONDITIONS:
-            bad("prelude", f"unknown condition '{s.prelude.when}' "
-                           f"(one of {list(WHEN_CONDITIONS)})")
+        if condition_error(s.prelude.when):
+            bad("prelude", condition_error(s.prelude.when))
     for i, ph in enumerate(s.phases):
         where = f"phases[{i}] ({ph.name or 'unnamed'})"
-        if ph.when not in WHEN_CONDITIONS:
-            bad(where, f"unknown condition '{ph.when}' (one of {list(WHEN_CONDITIONS)})")
+        if condition_error(ph.when):
+            bad(where, condition_error(ph.when))
         if not 0.0 <= ph.duration <= 60.0:
             bad(where, f"duration {ph.duration} not in [0, 60] s")
         for arm, t in ph.arms.items():
@@ -125,9 +124,9 @@ def validate_skill(s: Skill) -> Skill:
         g = ph.guard
         if g is not None and g.signal not in GUARD_SIGNALS:
             bad(where, f"unknown guard signal '{g.signal}' (one of {list(GUARD_SIGNALS)})")
-        if g is not None and g.signal == "force" and (g.arm not in ("left", "right")
+        if g is not None and g.signal == "force" and (g.arm not in ("left", "right", "both")
                                                       or g.axis not in (0, 1, 2)):
-            bad(where, "guard needs arm left/right and axis 0, 1 or 2")
+            bad(where, "guard needs arm left/right/both and axis 0, 1 or 2")
         if g is not None and g.signal == "tilt" and any(
                 v is not None and not 0.0 <= v <= 180.0 for v in (g.above, g.below)):
             bad(where, f"tilt guard thresholds are degrees in [0, 180], got "

@@ -28,6 +28,19 @@
 #     tips. Friction at the tips holds a light, narrow book where it stops swinging (54-59 deg
 #     for 0.4 kg, 15 cm wide books); it then landed flatter still, and the stand-up push slid
 #     it along the table instead of turning it up.
+#  1c. books under 2.5 cm (outline thickness; phases "when: thinner:0.025"): the left hand grips
+#     the head-top corner while the book still hangs, then both set it down on its edge and go
+#     on at step 4 (steps 2 and 3 are for the thicker books, "when: thicker:0.025"). The
+#     tip spheres rest on the table under a thin book, so they squeeze the end faces near one
+#     cover, and a thin book stood on its edge is stable only while the tips hold it: once the
+#     right tip let go (or slipped off its end face's edge during the hand-off), it fell over
+#     about its end or twisted about the left hand's grip (traced: 1.3-1.7 cm books). A hanging
+#     book hangs below the tips instead. The left hand turns 50 deg about its fingertip, still
+#     squeezing 14 N, swings its thumb and finger 3 down and closes them in 2 s (in 1 s the
+#     closing fingers swung the hanging book past vertical and out of the grip) with the
+#     knuckle at 15 deg, which puts finger 3 opposite the thumb: at 0 deg they press 1.6 cm
+#     apart along the book, and that couple twisted the standing book about the vertical once
+#     the right tip had gone.
 #  2. set down + stand up: lower until the left wrist no longer carries the book (guard), then
 #     both tips move towards the robot, still squeezing, until the camera sees the face
 #     vertical (tilt guard, 89 deg): the book turns about its bottom edge and stands on it.
@@ -52,12 +65,14 @@
 #     leaves; the right lifts 6 cm and holds (logged).
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
 # Measured (benchmarks/grasp.py --task handover_grasp_nominal --n 20 --seed 0; README, "Skill
-# hierarchies"): 78/80 (binding 20, top 19, open 19, bottom 20; before the three changes
-# above 56/80). On the wider books (--task handover_grasp) 45/80 (before 42/80); 44/48 for
-# books from 1.8 cm up that are longer than wide. Known failures: books thinner than ~1.8 cm
-# (the thinnest stand up but turn about the vertical when the left hand's corner grip closes;
-# a light, narrow one still hangs too flat), books wider than long or nearly square (the
-# outline points the turn the wrong way, or cannot tell, and a tip squeezes the round spine).
+# hierarchies"): 80/80 (before the thin-book path of step 1c 78/80, before the squeeze height,
+# tip-up and re-read pinch 56/80). On the wider books (--task handover_grasp) 59/80: binding 16,
+# top 14, open 14, bottom 15 (before 1c 45/80); 58 of the 64 trials on books longer than wide
+# and thicker than 1.3 cm. Known failures: books wider than long or nearly square (the outline
+# points the turn the wrong way, or cannot tell, and a tip squeezes the round spine: 1 of 12),
+# a 1.3 cm, 28 cm long book (the left fingertip slides onto the top corner as the hand turns
+# and slips off it when the grip closes: 0 of 4), a 0.32 kg, 12.7 cm wide one after the turn
+# (it hangs at 15 deg and is gripped at 70 deg: 2 of 4).
 name: handover_grasp
 kind: complex
 description: (turn a book lying long side away first) squeeze near the far edge, lift so it hangs, roll it up between the tips, stand it on its near edge, the left hand grips a corner, the right pinches the top
@@ -98,6 +113,32 @@ phases:
     left: {frame: start, xyz: [0, 0, 0], rpy: [0, -25, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
     right: {frame: start, xyz: [0, 0, 0], rpy: [0, -25, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
   guard: {signal: tilt, above: 78.0}
+# ---- 1c. books under 2.5 cm: the left hand grips the head-top corner while the book hangs --------
+- name: air_yaw
+  duration: 1.0
+  when: thinner:0.025
+  arms:
+    left: {frame: start_object, xyz: [-0.0303, -0.0109, 0], rpy: [0, 0, 50], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
+    right: {hold: true}
+- name: air_fingers_down
+  duration: 0.8
+  when: thinner:0.025
+  arms:
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0], hand_deg: [15, 0, 0, -20, 0, -20, 0]}
+    right: {hold: true}
+- name: air_grip
+  duration: 2.0
+  when: thinner:0.025
+  arms:
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0], hand_deg: [15, 0, 0, 25, 10, 25, 10]}
+    right: {hold: true}
+- name: air_resync
+  duration: 0.1
+  when: thinner:0.025
+  arms:
+    left: {hold: true}
+    right: {hold: true}
+  guard: {arm: left, axis: 2, above: -1000}
 # ---- 2. set it down on its robot-facing edge, stand it up (camera tilt guard) -------------------
 - name: set_down
   duration: 3.0
@@ -112,54 +153,64 @@ phases:
     right: {hold: true}
 - name: stand_up
   duration: 2.5
+  when: thicker:0.025
   arms:
     left: {frame: start_object, xyz: [-0.10, 0, -0.01], stiffness: [60, 60, 60, 600, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
     right: {frame: start_object, xyz: [-0.10, 0, -0.01], stiffness: [60, 60, 60, 600, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
   guard: {signal: tilt, above: 89.0}
 - name: settle_2
   duration: 0.5
+  when: thicker:0.025
   arms:
     left: {hold: true}
     right: {hold: true}
 # ---- 3. hand-off: the left hand turns about its squeezing fingertip and grips the head-top corner --
 - name: soften
   duration: 0.5
+  when: thicker:0.025
   arms:
     left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0]}
     right: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 5, 0]}
 - name: resync_r0
   duration: 0.1
+  when: thicker:0.025
   arms:
     left: {hold: true}
     right: {hold: true}
   guard: {arm: right, axis: 2, above: -1000}
 - name: right_wall
   duration: 0.3
+  when: thicker:0.025
   arms:
     right: {frame: start_object, xyz: [0, 0.002, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - name: left_yaw
   duration: 1.0
+  when: thicker:0.025
   arms:
     left: {frame: start_object, xyz: [-0.0224, -0.0049, 0], rpy: [0, 0, 35], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0]}
     right: {hold: true}
 - name: fingers_down
   duration: 0.8
+  when: thicker:0.025
   arms:
     left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0], hand_deg: [0, 0, 0, -20, 0, -20, 0]}
     right: {hold: true}
 - name: left_grip
   duration: 1.0
+  when: thicker:0.025
   arms:
     left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0], hand_deg: [0, 0, 0, 25, 10, 25, 10]}
     right: {hold: true}
 - name: resync_lg
   duration: 0.1
+  when: thicker:0.025
   arms:
     left: {hold: true}
     right: {hold: true}
   guard: {arm: left, axis: 2, above: -1000}
 - name: restand
   duration: 1.5
+  when: thicker:0.025
   arms:
     left: {frame: start_object, xyz: [0.06, 0, 0], stiffness: [60, 60, 60, 600, 1500, 1500]}
     right: {frame: start_object, xyz: [0.06, 0, 0], stiffness: [60, 60, 60, 600, 1500, 1500]}

@@ -1,6 +1,7 @@
 """The complex skill handover_grasp: held from a state where the book stands on its round
-spine (the left hand's corner grip), from one that needs the prelude turn, and a thin, light
-book that hangs too flat to stand up unless the hands roll it up.
+spine (the left hand's corner grip), from one that needs the prelude turn, a thin, light
+book that hangs too flat to stand up unless the hands roll it up, and a book under 2 cm that
+the left hand grips while it hangs (standing on its thin edge it fell over about its end).
 
 Success is the force-measured reward (tasks.vocabulary.held_reward with the task's
 thresholds); the book's true height is the experimenter's ground truth (tests only).
@@ -44,6 +45,22 @@ def test_handover_rolls_the_hanging_book_up_and_pinches_where_the_camera_sees_it
     assert over.reobserve and over.arms["right"].frame == "object"
 
 
+def test_thin_books_are_gripped_in_the_air_thick_ones_stood_up_first():
+    program = get_skill("handover_grasp").program().phases
+    names = [p.name for p in program]
+    when = {p.name: p.when for p in program}
+    air = [n for n in names if n.startswith("air_")]
+    stand = names[names.index("stand_up"):names.index("restand") + 1]
+    assert air and {when[n] for n in air} == {"thinner:0.025"}
+    assert {when[n] for n in stand} == {"thicker:0.025"}  # the same threshold: one path runs
+    # the corner grip closes before the set-down on the thin path, after it on the thick one
+    assert names.index("air_grip") < names.index("set_down") < names.index("left_grip")
+    grip = {p.name: p for p in program}["air_grip"].arms["left"]
+    assert grip.hand_deg[0] > 0  # the knuckle turned: finger 3 opposite the thumb, no twist
+    for n in ("air_yaw", "air_fingers_down", "air_grip"):  # the squeeze holds it meanwhile
+        assert {p.name: p for p in program}[n].arms["left"].wrench[4] == -14
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("state", ["binding", "top"])
 def test_handover_lifts_the_book(state):
@@ -57,6 +74,19 @@ def test_handover_lifts_the_book(state):
     assert r["success"], r["reason"]
     assert r["median_force_N"] == pytest.approx(draw.params.mass * 9.81, rel=0.25)
     assert r["book_z_rise_m"] > 0.05  # ground truth: the book left the table
+
+
+@pytest.mark.slow
+def test_handover_lifts_a_book_thinner_than_two_centimetres():
+    """A 1.45 cm, 0.74 kg book (benchmarks/grasp.py --task handover_grasp --seed 0, book 9):
+    stood on its edge, it leant, twisted about the left hand's corner grip and fell over."""
+    draw = benchmark_book(0, 9)
+    assert draw.params.thickness == pytest.approx(0.0145, abs=1e-3)
+    r = run_trial(TASK, "binding", draw)
+    assert r["healthy"]
+    assert r["success"], r["reason"]
+    assert r["median_force_N"] == pytest.approx(draw.params.mass * 9.81, rel=0.25)
+    assert r["book_z_rise_m"] > 0.05
 
 
 @pytest.mark.slow

@@ -30,9 +30,11 @@ def test_unknown_skill_lists_known():
     ("kind: sensing\n", "no 'name'"),
     ("name: a\nphases:\n- {guard: {signal: smell}}\n", "unknown guard signal 'smell'"),
     ("name: a\nphases:\n- {guard: {signal: tilt, above: 200}}\n", "tilt guard thresholds"),
-    ("name: a\nphases:\n- {when: taller}\n", "unknown condition 'taller'"),
+    ("name: a\nphases:\n- {when: taller}\n", "unknown phase condition 'taller'"),
+    ("name: a\nphases:\n- {when: 'thinner:0.5'}\n", "thinner:0.5.*must be in"),
+    ("name: a\nphases:\n- {when: 'thicker:abc'}\n", "thicker:abc.*must be in"),
     ("name: a\nprelude: {skill: a}\n", "must name another skill"),
-    ("name: a\nprelude: {skill: rotate_90, when: rounder}\n", "unknown condition 'rounder'"),
+    ("name: a\nprelude: {skill: rotate_90, when: rounder}\n", "unknown phase condition 'rounder'"),
 ])
 def test_bad_skill_yaml(tmp_path, text, msg):
     path = tmp_path / "bad.yaml"
