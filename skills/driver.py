@@ -195,10 +195,6 @@ class SkillDriver(LeafSystem):
         R = vector_to_pose(pose_port.Eval(context)).rotation().matrix()
         return R @ wrench_port.Eval(context)[3:]
 
-    def _guarded(self, arm: str) -> tuple[str, ...]:
-        """The arms a force guard reads: one, or ``both`` (their forces summed)."""
-        return tuple(self._arms) if arm == "both" else (arm,)
-
     def _goal(self, target: ArmTarget, m: DriverMemory, arm: str) -> np.ndarray:
         if target.rpy:
             rpy = RollPitchYaw(np.deg2rad(target.rpy))
@@ -296,8 +292,7 @@ class SkillDriver(LeafSystem):
             g = phase.guard
             if g is not None and tau > 0.0:
                 f = (float(self._tilt.Eval(context)[0]) if g.signal == "tilt"
-                     else sum(self._world_force(context, a)
-                              for a in self._guarded(g.arm))[g.axis])
+                     else self._world_force(context, g.arm)[g.axis])
                 fired = (g.above is not None and f > g.above) or (
                     g.below is not None and f < g.below)
             if tau + 1e-9 < phase.duration and not fired:
@@ -317,9 +312,8 @@ class SkillDriver(LeafSystem):
                     m.cmd[a].hand = m.hand_to[a].copy()
             else:
                 if g.signal == "force":
-                    # Stop on contact: the guarded arms' targets become where they are now.
-                    for a in self._guarded(g.arm):
-                        m.cmd[a].pose = np.array(self._in[a][0].Eval(context))
+                    # Stop on contact: the guarded arm's target becomes where it is now.
+                    m.cmd[g.arm].pose = np.array(self._in[g.arm][0].Eval(context))
                 m.events.append((f"guard:{phase.name}", t))
             if phase.log and m.windows:
                 m.windows[-1][1] = t

@@ -112,8 +112,7 @@ def outline_condition(when: str, size) -> bool:
 @dc.dataclass
 class Guard:
     """End a phase early when a measurement crosses a threshold: ``signal`` ``force``, an arm's
-    wrist force along a world axis (N; ``arm: both``, the two wrists' forces summed, e.g. the
-    weight the hands carry together); ``tilt``, the camera's slant of the object's face from
+    wrist force along a world axis (N); ``tilt``, the camera's slant of the object's face from
     level (deg; 0 lying, 90 standing on an edge; ``arm`` and ``axis`` unused)."""
 
     arm: str = "right"

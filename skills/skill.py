@@ -124,9 +124,9 @@ def validate_skill(s: Skill) -> Skill:
         g = ph.guard
         if g is not None and g.signal not in GUARD_SIGNALS:
             bad(where, f"unknown guard signal '{g.signal}' (one of {list(GUARD_SIGNALS)})")
-        if g is not None and g.signal == "force" and (g.arm not in ("left", "right", "both")
+        if g is not None and g.signal == "force" and (g.arm not in ("left", "right")
                                                       or g.axis not in (0, 1, 2)):
-            bad(where, "guard needs arm left/right/both and axis 0, 1 or 2")
+            bad(where, "guard needs arm left/right and axis 0, 1 or 2")
         if g is not None and g.signal == "tilt" and any(
                 v is not None and not 0.0 <= v <= 180.0 for v in (g.above, g.below)):
             bad(where, f"tilt guard thresholds are degrees in [0, 180], got "

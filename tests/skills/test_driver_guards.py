@@ -78,34 +78,3 @@ def test_unknown_condition_is_refused_by_name():
         outline_condition("rounder", [0.3, 0.2, 0.03])
     with pytest.raises(ValueError, match="thickness must be in"):
         outline_condition("thinner:-1", [0.3, 0.2, 0.03])
-
-
-def test_a_both_arms_force_guard_sums_the_wrists_and_stops_both():
-    """Each wrist feels 2 N downwards (world): a guard below -3 N fires only on their sum."""
-    def run_two(arm: str):
-        driver = SkillDriver(["left", "right"], np.full(6, 100.0))
-        sim = Simulator(driver)
-        ctx = sim.get_mutable_context()
-        for a in ("left", "right"):
-            driver.GetInputPort(f"{a}_arm.ee_pose").FixValue(ctx, START)
-            # the wrench is in the (pointing-down) hand's frame: +2 N along its z is -2 N world z
-            driver.GetInputPort(f"{a}_arm.wrench").FixValue(ctx, [0, 0, 0, 0, 0, 2.0])
-        driver.GetInputPort("object_pose").FixValue(ctx, [0.58, 0, 0.75, 0])
-        driver.GetInputPort("item_pose").FixValue(ctx, np.zeros(4))
-        driver.GetInputPort("object_size").FixValue(ctx, [0.17, 0.24, 0.03])
-        driver.GetInputPort("object_tilt").FixValue(ctx, [0.0])
-        ctx.get_mutable_abstract_state(0).set_value(
-            driver.idle_memory({"left": START, "right": START}))
-        down = ArmTarget(xyz=[0, 0, -0.1], frame="start")
-        driver.start(ctx, Program([
-            Phase("lower", 1.0, {"left": down, "right": down},
-                  guard=Guard(arm=arm, axis=2, below=-3.0)),
-            Phase("after", 1.0, {"left": ArmTarget(hold=True), "right": ArmTarget(hold=True)})]))
-        sim.AdvanceTo(0.3)
-        return driver.memory(ctx)
-
-    m = run_two("both")
-    assert m.phase == 1 and "guard:lower" in [n for n, _ in m.events]
-    for a in ("left", "right"):  # both targets snapped to where the arms are (the fixed START)
-        assert m.cmd[a].pose == pytest.approx(START)
-    assert run_two("left").phase == 0  # one wrist alone stays above -3 N
