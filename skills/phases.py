@@ -14,8 +14,7 @@ half extents to the offset. In both, ``per_depth`` and ``per_thickness`` add mul
 outline's depth and thickness to the offset, so one program serves books of different sizes.
 A phase with ``when`` runs only if the outline meets that condition (``deeper``, ``wider``,
 ``thinner:<m>``, ``thicker:<m>``, see :func:`outline_condition`); otherwise the driver passes
-over it. Positions are metres,
-angles degrees.
+over it. Positions are metres, angles degrees.
 """
 
 import dataclasses as dc

@@ -87,12 +87,12 @@ def validate_skill(s: Skill) -> Skill:
     if s.prelude is not None:
         if not s.prelude.skill or s.prelude.skill == s.name:
             bad("prelude", f"skill '{s.prelude.skill}' must name another skill")
-        if condition_error(s.prelude.when):
-            bad("prelude", condition_error(s.prelude.when))
+        if error := condition_error(s.prelude.when):
+            bad("prelude", error)
     for i, ph in enumerate(s.phases):
         where = f"phases[{i}] ({ph.name or 'unnamed'})"
-        if condition_error(ph.when):
-            bad(where, condition_error(ph.when))
+        if error := condition_error(ph.when):
+            bad(where, error)
         if not 0.0 <= ph.duration <= 60.0:
             bad(where, f"duration {ph.duration} not in [0, 60] s")
         for arm, t in ph.arms.items():
