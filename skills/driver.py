@@ -15,7 +15,7 @@ from skills.phases import (
     Phase,
     Program,
     min_jerk,
-    outline_condition,
+    phase_condition,
 )
 
 
@@ -83,7 +83,8 @@ class DriverMemory:
     ``object`` and ``item`` (the cameras' [x, y, z, yaw] of the object and of its item, the
     skill's frames ``object`` and ``item``; None until read), ``object_size`` (the outline's
     extent along the ``object`` frame's axes), ``windows``
-    ([[t_start, t_end or None]] of the logged phases), ``events`` ([(name, t)]), ``done``.
+    ([[t_start, t_end or None]] of the logged phases), ``events`` ([(name, t)]), ``done``,
+    ``felt`` ({arm: TCP z} when the last ``measure`` phase ended; None before).
 
     Drake copies abstract state on every update (``Value.Clone``/``SetFrom`` use deepcopy);
     ``__deepcopy__`` copies exactly the mutable parts (arrays, lists, dicts) and shares the
@@ -92,7 +93,8 @@ class DriverMemory:
     """
 
     __slots__ = ("program", "phase", "t0", "cmd", "pose_from", "pose_to", "hand_from",
-                 "hand_to", "object", "object_size", "item", "windows", "events", "done")
+                 "hand_to", "object", "object_size", "item", "windows", "events", "done",
+                 "felt")
     _ALIASES = {"from": "pose_from", "to": "pose_to"}
 
     def __init__(self, cmd: dict[str, ArmCommand]):
@@ -106,6 +108,7 @@ class DriverMemory:
         self.windows: list[list] = []
         self.events: list[tuple[str, float]] = []
         self.done = True
+        self.felt: dict[str, float] | None = None
 
     def __deepcopy__(self, memo) -> "DriverMemory":
         m = DriverMemory.__new__(DriverMemory)
@@ -118,6 +121,7 @@ class DriverMemory:
         m.item = None if self.item is None else self.item.copy()
         m.windows = [list(w) for w in self.windows]
         m.events = list(self.events)  # (str, float) tuples
+        m.felt = None if self.felt is None else dict(self.felt)
         return m
 
     def __getitem__(self, key: str):
@@ -186,7 +190,7 @@ class SkillDriver(LeafSystem):
         m = copy.deepcopy(self.memory(context))
         m.program, m.phase, m.t0 = program, -1, context.get_time()
         m.object = m.item = None
-        m.windows, m.events, m.done = [], [], False
+        m.windows, m.events, m.done, m.felt = [], [], False, None
         context.get_mutable_abstract_state(self._state).set_value(m)
 
     # ---- update -------------------------------------------------------------------------
@@ -246,7 +250,7 @@ class SkillDriver(LeafSystem):
         phase: Phase = prog.phases[index]
         if phase.reobserve:
             self._observe(m, context)
-        if not outline_condition(phase.when, m.object_size):
+        if not phase_condition(phase.when, m.object_size, m.felt):
             m.events.append((f"skip:{phase.name}", t))
             self._enter(m, index + 1, t, context)
             return
@@ -317,6 +321,8 @@ class SkillDriver(LeafSystem):
                 m.events.append((f"guard:{phase.name}", t))
             if phase.log and m.windows:
                 m.windows[-1][1] = t
+            if phase.measure:
+                m.felt = {a: float(self._in[a][0].Eval(context)[6]) for a in self._arms}
             self._enter(m, m.phase + 1, t, context)
 
     def _out(self, context, output: BasicVector, arm: str, key: str):

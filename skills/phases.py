@@ -13,8 +13,10 @@ edges). A target in the ``object`` frame may be anchored on the camera's outline
 half extents to the offset. In both, ``per_depth`` and ``per_thickness`` add multiples of the
 outline's depth and thickness to the offset, so one program serves books of different sizes.
 A phase with ``when`` runs only if the outline meets that condition (``deeper``, ``wider``,
-``thinner:<m>``, ``thicker:<m>``, see :func:`outline_condition`); otherwise the driver passes
-over it. Positions are metres, angles degrees.
+``thinner:<m>``, ``thicker:<m>``) or what the fingertips last felt does (``uneven:<m>``,
+``level:<m>``: the heights the two TCPs came to rest at in the last ``measure`` phase; see
+:func:`phase_condition`); otherwise the driver passes over it. Positions are metres, angles
+degrees. A phase with ``include`` stands for another skill's phases.
 """
 
 import dataclasses as dc
@@ -68,10 +70,14 @@ class ArmTarget:
 
 
 GUARD_SIGNALS = ("force", "tilt")
-# Phase conditions on the camera's outline (extents along the object frame, see ``Phase.when``):
-# these names, or "thinner:<m>" / "thicker:<m>" with a thickness in metres.
+# Phase conditions (see ``Phase.when``): on the camera's outline (extents along the object
+# frame), these names, or "thinner:<m>" / "thicker:<m>" with a thickness in metres; on what the
+# fingertips felt, "uneven:<m>" / "level:<m>" with a height difference in metres.
 WHEN_CONDITIONS = ("", "deeper", "wider")
 THICKNESS_CONDITIONS = ("thinner", "thicker")
+FELT_CONDITIONS = ("uneven", "level")
+_LIMITS = {**{k: (0.2, "thickness") for k in THICKNESS_CONDITIONS},
+           **{k: (0.05, "height difference") for k in FELT_CONDITIONS}}
 
 
 def condition_error(when: str) -> str:
@@ -79,24 +85,27 @@ def condition_error(when: str) -> str:
     if when in WHEN_CONDITIONS:
         return ""
     kind, sep, value = when.partition(":")
-    if kind in THICKNESS_CONDITIONS and sep:
+    if kind in _LIMITS and sep:
+        top, what = _LIMITS[kind]
         try:
             metres = float(value)
         except ValueError:
             metres = float("nan")
-        if 0.0 < metres <= 0.2:
+        if 0.0 < metres <= top:
             return ""
-        return f"condition '{when}': the thickness must be in (0, 0.2] m"
+        return f"condition '{when}': the {what} must be in (0, {top:g}] m"
     return (f"unknown phase condition '{when}' (one of {list(WHEN_CONDITIONS[1:])}, "
-            f"'thinner:<m>' or 'thicker:<m>')")
+            f"'thinner:<m>', 'thicker:<m>', 'uneven:<m>' or 'level:<m>')")
 
 
-def outline_condition(when: str, size) -> bool:
+def phase_condition(when: str, size, felt: dict | None = None) -> bool:
     """Whether a phase with condition ``when`` runs for an outline of extents ``size`` (object
     frame: x away from the robot, y along the robot-facing edge, z up): ``deeper``, the outline
     reaches further away from the robot than along its robot-facing edge; ``wider``, not;
     ``thinner:0.025``, its height (a lying book's thickness) is below 2.5 cm; ``thicker:0.025``,
-    not. The outline is the one last observed (the skill's start or a later ``reobserve``)."""
+    not. The outline is the one last observed (the skill's start or a later ``reobserve``).
+    ``uneven:0.004``: the heights in ``felt`` ({arm: TCP z, m}, from the last ``measure``
+    phase) differ by more than 4 mm; ``level:0.004``: not (ValueError if nothing was felt)."""
     error = condition_error(when)
     if error:
         raise ValueError(error)
@@ -105,6 +114,11 @@ def outline_condition(when: str, size) -> bool:
     if when in ("deeper", "wider"):
         return (float(size[0]) > float(size[1])) == (when == "deeper")
     kind, _, value = when.partition(":")
+    if kind in FELT_CONDITIONS:
+        if not felt:
+            raise ValueError(f"condition '{when}' needs a 'measure' phase before it")
+        spread = max(felt.values()) - min(felt.values())
+        return (spread > float(value)) == (kind == "uneven")
     return (float(size[2]) < float(value)) == (kind == "thinner")
 
 
@@ -134,9 +148,15 @@ class Phase:
     # Re-read the camera when this phase starts: the "object" frame of this and later phases
     # is the object's pose now (e.g. the first phase of a repeated push, after the object moved).
     reobserve: bool = False
-    # Run only if the camera's outline meets this condition (see outline_condition; checked
-    # when the phase starts, after any reobserve); "" always runs.
+    # Run only if the camera's outline (or what the tips felt) meets this condition (see
+    # phase_condition; checked when the phase starts, after any reobserve); "" always runs.
     when: str = ""
+    # When the phase ends, remember each arm's TCP height (measured, not commanded): the
+    # conditions uneven/level compare them (e.g. where two fingertips came to rest on a book).
+    measure: bool = False
+    # Stand for another (shipped) skill's phases, each under this phase's ``when`` (which
+    # replaces theirs); its other fields must be left empty. Expanded by Skill.program().
+    include: str = ""
 
 
 @dc.dataclass

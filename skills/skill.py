@@ -21,7 +21,7 @@ FRAMES = ("world", "object", "item", "start", "start_object")
 @dc.dataclass
 class Prelude:
     """Another (shipped) skill whose phases run first, each only if the camera's outline meets
-    ``when`` (see :func:`skills.phases.outline_condition`), e.g. turn the book first when its
+    ``when`` (see :func:`skills.phases.phase_condition`), e.g. turn the book first when its
     long side points away from the robot."""
 
     skill: str = ""
@@ -51,20 +51,25 @@ class Skill:
         validate_skill(self)
 
     def program(self, _chain: tuple[str, ...] = ()) -> Program:
-        """The phases to run: the prelude's (each under its condition, which replaces any the
-        other skill's phases had), then this skill's, ``repeat`` times over. An unknown
-        prelude skill raises KeyError naming it, a cycle of preludes ValueError naming it."""
-        first: list[Phase] = []
-        if self.prelude is not None:
+        """The phases to run: the prelude's, then this skill's, ``repeat`` times over; a phase
+        with ``include`` is replaced by that skill's phases. Borrowed phases run under the
+        prelude's (the include phase's) condition, which replaces any they had. An unknown
+        skill raises KeyError naming it, a cycle of preludes or includes ValueError naming it."""
+        chain = (*_chain, self.name)
+
+        def borrowed(skill: str, when: str) -> list[Phase]:
             from skills.library import get_skill  # the library loads this module
 
-            chain = (*_chain, self.name)
-            if self.prelude.skill in chain:
-                raise ValueError(f"skill '{self.name}': prelude cycle "
-                                 f"{' -> '.join((*chain, self.prelude.skill))}")
-            first = [dc.replace(p, when=self.prelude.when)
-                     for p in get_skill(self.prelude.skill).program(chain).phases]
-        return Program(first + list(self.phases) * self.repeat)
+            if skill in chain:
+                raise ValueError(f"skill '{self.name}': prelude/include cycle "
+                                 f"{' -> '.join((*chain, skill))}")
+            return [dc.replace(p, when=when) for p in get_skill(skill).program(chain).phases]
+
+        first = borrowed(self.prelude.skill, self.prelude.when) if self.prelude else []
+        own: list[Phase] = []
+        for p in self.phases:
+            own += borrowed(p.include, p.when) if p.include else [p]
+        return Program(first + own * self.repeat)
 
     def run(self, world):
         """Run on ``world`` (the book stays where the skill leaves it)."""
@@ -91,6 +96,10 @@ def validate_skill(s: Skill) -> Skill:
             bad("prelude", error)
     for i, ph in enumerate(s.phases):
         where = f"phases[{i}] ({ph.name or 'unnamed'})"
+        if ph.include and (ph.include == s.name or ph.arms or ph.guard or ph.log
+                           or ph.reobserve or ph.measure):
+            bad(where, f"include '{ph.include}' must name another skill and set nothing "
+                       "but name and when")
         if error := condition_error(ph.when):
             bad(where, error)
         if not 0.0 <= ph.duration <= 60.0:

@@ -7,12 +7,21 @@
 # grasp: always the spine). Only the camera (object frame, outline, the face's tilt) and
 # measured forces are used; never which edge is which.
 #
-#  0. prelude (rotate_90's phases, run only when the camera's outline reaches further away from
-#     the robot than along its robot-facing edge: the book's long side points away, as in
-#     states top and bottom): turn the book by +90 deg first, so that the squeeze below lands
-#     on the head and the tail, never on the round spine (a fingertip pressing a convex
-#     cylinder slips off it: 0 of 20 held in top and bottom without the turn). The approach
-#     re-reads the camera. Books wider than long are misjudged (about 7 % of the ranges).
+#  0. feel the edges (the spine is round): the straight fingertips touch the middles of the
+#     book's left and right edges (5 N towards each other, near the table), back off 3 mm, rise
+#     and land 6 mm further in (force guard, one hand after the other). On the flat edge of a
+#     board (head, tail, fore-edge) a tip lands on the cover's top; on the round spine, which
+#     sticks out beyond the boards at every height, it lands on the spine's shoulder, lower:
+#     measured 2-16 mm lower (2 mm on a 1.3 cm book), against at most 0.4 mm between two flat
+#     edges (benchmarks/grasp.py --seed 0 and 1 books, states binding/open against top/bottom).
+#     Heights that differ by more than 1 mm ("when: uneven:0.001") mean the spine faces left
+#     or right: the book is turned by +90 deg first (rotate_90's phases), so that the squeeze
+#     below lands on the head and the tail, never on the round spine (a fingertip on the spine
+#     slides along it as the book swings up to hang: 0 of 20 held in top and bottom without
+#     the turn). The camera's outline cannot tell: turning when the book lies long side away
+#     misjudged every book wider than long (its spine is the short side) and guessed on
+#     nearly square ones; it failed 11 of 12 trials on the three such books of the wider
+#     ranges' seed-0 sample. The approach below re-reads the camera.
 #  1. squeeze + hang: the left hand's outer finger (1) and the right hand's finger 1 straight,
 #     the others bent back; the tips squeeze the book's left and right edges (object frame
 #     +-y, 14 N of force control, zero y stiffness, loaded across the finger so that its joints
@@ -75,11 +84,78 @@
 # (it hangs at 15 deg and is gripped at 70 deg: 2 of 4).
 name: handover_grasp
 kind: complex
-description: (turn a book lying long side away first) squeeze near the far edge, lift so it hangs, roll it up between the tips, stand it on its near edge, the left hand grips a corner, the right pinches the top
+description: (feel the edges; turn a book whose spine faces sideways first) squeeze near the far edge, lift so it hangs, roll it up between the tips, stand it on its near edge, the left hand grips a corner, the right pinches the top
 requires_grasp: false
 produces_grasp: true
-prelude: {skill: rotate_90, when: deeper}
 phases:
+# ---- 0. feel which edges face left and right: the round spine lands a fingertip lower ---------
+- name: probe_approach
+  duration: 1.2
+  reobserve: true
+  arms:
+    left: {xyz: [0.019, 0.007, 0.06], anchor: [0, 1, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [0, 0, 0, -85, -30, -85, -30]}
+    right: {xyz: [0.019, -0.073, 0.06], anchor: [0, -1, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [0, 0, 0, -85, -30, -85, -30]}
+- name: probe_lower
+  duration: 0.6
+  arms:
+    left: {xyz: [0.019, 0.007, 0.0125], anchor: [0, 1, 0], rpy: [0, 180, 0]}
+    right: {xyz: [0.019, -0.073, 0.0125], anchor: [0, -1, 0], rpy: [0, 180, 0]}
+- name: probe_touch
+  duration: 1.0
+  arms:
+    left: {xyz: [0.019, 0.017, 0.0125], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0]}
+    right: {xyz: [0.019, -0.083, 0.0125], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 5, 0]}
+- name: probe_sync_left
+  duration: 0.1
+  arms:
+    left: {frame: start, xyz: [0, 0, 0]}
+    right: {frame: start, xyz: [0, 0, 0]}
+  guard: {arm: left, axis: 2, above: -1000}
+- name: probe_sync_right
+  duration: 0.1
+  arms:
+    left: {hold: true}
+    right: {frame: start, xyz: [0, 0, 0]}
+  guard: {arm: right, axis: 2, above: -1000}
+- name: probe_off
+  duration: 0.3
+  arms:
+    left: {frame: start_object, xyz: [0, 0.003, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start_object, xyz: [0, -0.003, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+- name: probe_up
+  duration: 0.6
+  arms:
+    left: {frame: start_object, xyz: [0, 0, 0.03], per_thickness: [0, 0, 0.6]}
+    right: {frame: start_object, xyz: [0, 0, 0.03], per_thickness: [0, 0, 0.6]}
+- name: probe_in
+  duration: 0.5
+  arms:
+    left: {frame: start_object, xyz: [0, -0.009, 0]}
+    right: {frame: start_object, xyz: [0, 0.009, 0]}
+- name: probe_land_left
+  duration: 1.5
+  arms:
+    left: {frame: start_object, xyz: [0, 0, -0.045], per_thickness: [0, 0, -0.6]}
+    right: {hold: true}
+  guard: {arm: left, axis: 2, above: 1.5}
+- name: probe_land_right
+  duration: 1.5
+  arms:
+    left: {hold: true}
+    right: {frame: start_object, xyz: [0, 0, -0.045], per_thickness: [0, 0, -0.6]}
+  guard: {arm: right, axis: 2, above: 1.5}
+- name: probe_rest
+  duration: 0.4
+  measure: true
+  arms:
+    left: {hold: true}
+    right: {hold: true}
+- name: probe_lift
+  duration: 0.5
+  arms:
+    left: {frame: start, xyz: [0, 0, 0.08], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start, xyz: [0, 0, 0.08], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+- {name: turn, include: rotate_90, when: 'uneven:0.001'}
 # ---- 1. squeeze near the far edge and lift: the book hangs from the tips ------------------------
 - name: approach
   duration: 1.2

@@ -1,5 +1,6 @@
 """SkillDriver guards and phase conditions on their own (fixed inputs, no plant): force and
-camera-tilt signals, phases that run only for a deeper or a wider outline."""
+camera-tilt signals, phases that run only for a deeper or a wider outline or for what the
+fingertips felt (the heights a measure phase recorded)."""
 
 import numpy as np
 import pytest
@@ -8,7 +9,7 @@ from pydrake.systems.analysis import Simulator
 
 from diagrams.pose import pose_to_vector
 from skills.driver import SkillDriver
-from skills.phases import ArmTarget, Guard, Phase, Program, outline_condition
+from skills.phases import ArmTarget, Guard, Phase, Program, phase_condition
 
 START = pose_to_vector(RigidTransform(RollPitchYaw(0, np.pi, 0), [0.5, -0.2, 0.9]))
 
@@ -72,9 +73,57 @@ def test_a_phase_runs_only_if_the_outline_meets_its_condition(when, size, runs):
 
 
 def test_unknown_condition_is_refused_by_name():
-    assert outline_condition("deeper", [0.3, 0.2, 0.03])
-    assert not outline_condition("deeper", [0.2, 0.2, 0.03])
+    assert phase_condition("deeper", [0.3, 0.2, 0.03])
+    assert not phase_condition("deeper", [0.2, 0.2, 0.03])
     with pytest.raises(ValueError, match="unknown phase condition 'rounder'"):
-        outline_condition("rounder", [0.3, 0.2, 0.03])
+        phase_condition("rounder", [0.3, 0.2, 0.03])
     with pytest.raises(ValueError, match="thickness must be in"):
-        outline_condition("thinner:-1", [0.3, 0.2, 0.03])
+        phase_condition("thinner:-1", [0.3, 0.2, 0.03])
+
+
+def run_two_arms(z_left: float, z_right: float, when: str, seconds: float = 0.5):
+    """A ``measure`` phase (0.1 s) with the two TCPs held at the given heights, then a 1 s
+    phase under ``when``; return the memory after ``seconds``."""
+    driver = SkillDriver(["left", "right"], np.full(6, 100.0))
+    sim = Simulator(driver)
+    ctx = sim.get_mutable_context()
+    starts = {}
+    for arm, z in (("left", z_left), ("right", z_right)):
+        starts[arm] = pose_to_vector(RigidTransform(RollPitchYaw(0, np.pi, 0), [0.5, 0.2, z]))
+        driver.GetInputPort(f"{arm}_arm.ee_pose").FixValue(ctx, starts[arm])
+        driver.GetInputPort(f"{arm}_arm.wrench").FixValue(ctx, np.zeros(6))
+    driver.GetInputPort("object_pose").FixValue(ctx, [0.58, 0, 0.75, 0])
+    driver.GetInputPort("item_pose").FixValue(ctx, np.zeros(4))
+    driver.GetInputPort("object_size").FixValue(ctx, [0.17, 0.24, 0.03])
+    driver.GetInputPort("object_tilt").FixValue(ctx, [0.0])
+    ctx.get_mutable_abstract_state(0).set_value(driver.idle_memory(starts))
+    hold = {a: ArmTarget(hold=True) for a in ("left", "right")}
+    driver.start(ctx, Program([
+        Phase("land", 0.1, hold, measure=True),
+        Phase("turn", 1.0, {"left": ArmTarget(xyz=[0.1, 0, 0], frame="start")}, when=when)]))
+    sim.AdvanceTo(seconds)
+    return driver.memory(ctx)
+
+
+@pytest.mark.parametrize("z_right, when, runs", [
+    (0.790, "uneven:0.001", True),   # the right tip came to rest 2 mm lower: a round edge
+    (0.7915, "uneven:0.001", False),  # 0.5 mm apart: two flat edges
+    (0.790, "level:0.001", False),
+    (0.7915, "level:0.001", True),
+])
+def test_a_measure_phase_records_the_tcp_heights_that_later_conditions_compare(
+        z_right, when, runs):
+    m = run_two_arms(0.792, z_right, when)
+    assert m.felt == pytest.approx({"left": 0.792, "right": z_right})  # measured, not commanded
+    names = [n for n, _ in m.events]
+    assert ("turn" in names) is runs and ("skip:turn" in names) is not runs
+
+
+def test_felt_conditions_need_a_measure_phase_and_a_sane_threshold():
+    size = [0.2, 0.2, 0.03]
+    assert phase_condition("uneven:0.001", size, {"left": 0.79, "right": 0.788})
+    assert phase_condition("level:0.001", size, {"left": 0.79, "right": 0.7895})
+    with pytest.raises(ValueError, match="needs a 'measure' phase"):
+        phase_condition("uneven:0.001", size)
+    with pytest.raises(ValueError, match="height difference must be in"):
+        phase_condition("uneven:0.5", size, {"left": 0.79, "right": 0.788})

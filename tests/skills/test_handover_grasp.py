@@ -1,5 +1,6 @@
 """The complex skill handover_grasp: held from a state where the book stands on its round
-spine (the left hand's corner grip), from one that needs the prelude turn, a thin, light
+spine (the left hand's corner grip), from one that needs the turn (the spine felt sideways),
+a book wider than long (the camera's outline turned it the wrong way), a thin, light
 book that hangs too flat to stand up unless the hands roll it up, and a book under 2 cm that
 the left hand grips while it hangs (standing on its thin edge it fell over about its end).
 
@@ -25,14 +26,24 @@ def benchmark_book(seed: int, index: int, task=TASK):
     return [draw_object(rng, task) for _ in range(index + 1)][-1]
 
 
-def test_handover_turns_a_book_lying_long_side_away_first():
+def test_handover_feels_the_edges_and_turns_a_book_whose_spine_faces_sideways():
     s = get_skill("handover_grasp")
     assert s.kind == "complex" and s.produces_grasp and not s.requires_grasp
-    assert s.prelude is not None and s.prelude.skill == "rotate_90"
+    assert s.prelude is None  # the camera's outline does not decide the turn any more
     phases = s.program().phases
-    n_turn = len(get_skill("rotate_90").program().phases)
-    assert all(p.when == "deeper" for p in phases[:n_turn])
-    assert phases[n_turn].reobserve  # its own first phase re-reads the camera after the turn
+    names = [p.name for p in phases]
+    measured = [i for i, p in enumerate(phases) if p.measure]
+    assert [names[i] for i in measured] == ["probe_rest"]  # after both tips landed
+    assert names.index("probe_land_left") < names.index("probe_land_right") < measured[0]
+    for n in ("probe_land_left", "probe_land_right"):  # each tip stops on contact
+        g = phases[names.index(n)].guard
+        assert g.signal == "force" and g.axis == 2 and g.arm == n.rsplit("_", 1)[1]
+    turn = get_skill("rotate_90").program().phases
+    first = names.index(turn[0].name)
+    assert first > measured[0]
+    assert [p.name for p in phases[first:first + len(turn)]] == [p.name for p in turn]
+    assert {p.when for p in phases[first:first + len(turn)]} == {"uneven:0.001"}
+    assert phases[first + len(turn)].reobserve  # the squeeze re-reads the camera after a turn
     assert [p.name for p in phases if p.log] == ["lift_book", "hold"]
 
 
@@ -65,7 +76,7 @@ def test_thin_books_are_gripped_in_the_air_thick_ones_stood_up_first():
 @pytest.mark.parametrize("state", ["binding", "top"])
 def test_handover_lifts_the_book(state):
     """binding: stood up on its spine, which cannot stand alone; top: the squeeze would meet
-    the spine without the prelude's turn (0 of 20 held before it). The book: 2.6 cm, 1.1 kg,
+    the spine without the turn (0 of 20 held before it). The book: 2.6 cm, 1.1 kg,
     longer than wide (benchmarks/grasp.py --task handover_grasp --seed 0, book 3)."""
     draw = benchmark_book(0, 3)
     assert draw.params.thickness == pytest.approx(0.0256, abs=1e-3)
@@ -74,6 +85,47 @@ def test_handover_lifts_the_book(state):
     assert r["success"], r["reason"]
     assert r["median_force_N"] == pytest.approx(draw.params.mass * 9.81, rel=0.25)
     assert r["book_z_rise_m"] > 0.05  # ground truth: the book left the table
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("state, turns", [("binding", False), ("top", True)])
+def test_the_fingertips_feel_the_spine_and_only_then_the_book_is_turned(state, turns):
+    """Book 3 of the seed-0 sample (2.6 cm): in state top its spine faces right, and the right
+    tip lands on the spine's shoulder lower than the left one on the head's board."""
+    from diagrams.scenario import load_scenario
+    from skills.phases import Program
+    from skills.sampling import placed_scenario
+    from skills.world import World
+
+    draw = benchmark_book(0, 3)
+    world = World(placed_scenario(load_scenario(), TASK, draw, state), draw.params)
+    phases = get_skill("handover_grasp").program().phases
+    names = [p.name for p in phases]
+    yaw0 = world.object_yaw_deg()  # ground truth (tests only)
+    end = names.index("probe_lift") + 1 + len(get_skill("rotate_90").program().phases)
+    run = world.run(Program(phases[:end]), "feel")  # the feeling and the turn
+    felt = world.driver.memory(world._driver_ctx).felt
+    spread = felt["left"] - felt["right"]
+    assert run.healthy
+    assert (spread > 0.002) if turns else abs(spread) < 0.0005
+    events = [n for n, _ in run.events]
+    assert ("skip:twirl" in events) is not turns and ("twirl" in events) is turns
+    turned = (world.object_yaw_deg() - yaw0 + 180.0) % 360.0 - 180.0
+    assert turned == pytest.approx(90.0 if turns else 0.0, abs=12.0)
+
+
+@pytest.mark.slow
+def test_handover_lifts_a_nearly_square_book_whose_spine_faces_sideways():
+    """Book 13 of the seed-0 sample (3.1 cm, 21.9 x 21.8 cm, 1.0 kg) in state top: the
+    camera's outline (turn when the book reaches further away than across) did not turn it,
+    the squeeze met the spine and the book slid out of it as it swung up (0 of 4 states)."""
+    draw = benchmark_book(0, 13)
+    assert abs(draw.params.width - draw.params.length) < 0.002
+    r = run_trial(TASK, "top", draw)
+    assert r["healthy"]
+    assert r["success"], r["reason"]
+    assert r["median_force_N"] == pytest.approx(draw.params.mass * 9.81, rel=0.25)
+    assert r["book_z_rise_m"] > 0.05
 
 
 @pytest.mark.slow

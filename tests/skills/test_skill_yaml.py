@@ -91,6 +91,32 @@ def test_prelude_runs_the_other_skills_phases_first_under_its_condition(tmp_path
     assert all(p.when == "" for p in turn)  # the other skill itself is unchanged
 
 
+def test_an_include_phase_stands_for_the_other_skills_phases_under_its_condition(tmp_path):
+    path = tmp_path / "feel_then_turn.yaml"
+    path.write_text("name: feel_then_turn\nkind: complex\nphases:\n"
+                    "- {name: feel, duration: 0.5, measure: true}\n"
+                    "- {name: turn, include: rotate_90, when: 'uneven:0.001'}\n"
+                    "- {name: poke, duration: 0.5}\n")
+    phases = load_skill(path).program().phases
+    turn = get_skill("rotate_90").program().phases
+    assert [p.name for p in phases] == ["feel"] + [p.name for p in turn] + ["poke"]
+    assert {p.when for p in phases[1:-1]} == {"uneven:0.001"}
+    assert phases[0].measure and phases[-1].when == ""
+
+
+@pytest.mark.parametrize("phase, msg", [
+    ("{name: t, include: rotate_90, duration: 1, arms: {left: {xyz: [0, 0, 0]}}}",
+     "include 'rotate_90' must name another skill and set nothing but name and when"),
+    ("{name: t, include: a}", "include 'a' must name another skill"),
+    ("{name: t, include: rotate_90, when: 'uneven:2'}", "height difference must be in"),
+])
+def test_bad_include_is_refused_by_name(tmp_path, phase, msg):
+    path = tmp_path / "a.yaml"
+    path.write_text(f"name: a\nphases:\n- {phase}\n")
+    with pytest.raises(ValueError, match=msg):
+        load_skill(path)
+
+
 def test_unknown_prelude_skill_is_named_when_the_program_is_built(tmp_path):
     path = tmp_path / "a.yaml"
     path.write_text("name: a\nprelude: {skill: levitate}\n")
@@ -112,5 +138,5 @@ def test_a_prelude_cycle_is_named(tmp_path, monkeypatch):
     b.write_text("name: b\nprelude: {skill: a}\nphases:\n- {name: pb}\n")
     shipped = {s.name: s for s in (load_skill(a), load_skill(b))}
     monkeypatch.setattr(library, "_shipped", lambda: shipped)
-    with pytest.raises(ValueError, match="prelude cycle a -> b -> a"):
+    with pytest.raises(ValueError, match="prelude/include cycle a -> b -> a"):
         shipped["a"].program()
