@@ -207,9 +207,11 @@ class SkillDriver(LeafSystem):
             rpy = RollPitchYaw([0.0, 0.0, 0.0] if relative else [0, np.pi, 0])
         if target.frame == "world":
             X = RigidTransform(rpy, target.xyz)
-        elif target.frame in ("object", "item"):
-            x, y, z, yaw = m.object if target.frame == "object" else m.item
-            yaw = robot_aligned_yaw(yaw)
+        elif target.frame in ("object", "item", "object_axes"):
+            x, y, z, yaw = m.item if target.frame == "item" else m.object
+            # object_axes: the object's centre with the robot's axes, i.e. the object frame
+            # turned to the nearest axis (a target there squares a book lying askew)
+            yaw = 0.0 if target.frame == "object_axes" else robot_aligned_yaw(yaw)
             X_WO = RigidTransform(RotationMatrix.MakeZRotation(yaw), [x, y, z])
             X = X_WO @ RigidTransform(rpy, self._offset(target, m))
         elif target.frame in RELATIVE_FRAMES:

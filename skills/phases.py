@@ -4,14 +4,16 @@ A phase moves each named arm's TCP target (min-jerk) to a pose given in a refere
 sets stiffness, feed-forward wrench and hand posture, and lasts ``duration`` seconds or until
 a force guard fires. Reference frames: ``world``; ``object`` (from the camera's view of the
 object when the skill starts: its centre, and its yaw reduced modulo 90° so that the frame's
-−x side is the edge facing the robot, whichever edge that is); ``item`` (the same for the item
-a skill carries, e.g. the box task's cube); ``start`` (the arm's target
-when the phase starts; offsets in world axes); ``start_object`` (the same, offsets along the
-object frame's axes, so a book lying a few degrees off still gets pushed along its own
-edges). A target in the ``object`` frame may be anchored on the camera's outline of the object
-(``anchor``: multiples of its half extents); in ``start_object`` the anchor adds that many
-half extents to the offset. In both, ``per_depth`` and ``per_thickness`` add multiples of the
-outline's depth and thickness to the offset, so one program serves books of different sizes.
+−x side is the edge facing the robot, whichever edge that is); ``object_axes`` (its centre
+with the robot's axes: the object frame turned to the nearest axis, to square a book);
+``item`` (the same for the item a skill carries, e.g. the box task's cube); ``start`` (the
+arm's target when the phase starts; offsets in world axes); ``start_object`` (the same,
+offsets along the object frame's axes, so a book lying a few degrees off still gets pushed
+along its own edges). A target in the ``object`` (or ``object_axes``) frame may be anchored
+on the camera's outline of the object (``anchor``: multiples of its half extents); in
+``start_object`` the anchor adds that many half extents to the offset. In these frames
+``per_depth`` and ``per_thickness`` add multiples of the outline's depth and thickness to the
+offset, so one program serves books of different sizes.
 A phase with ``when`` runs only if the outline meets that condition (``deeper``, ``wider``,
 ``thinner:<m>``, ``thicker:<m>``) or what the fingertips last felt does (``uneven:<m>``,
 ``level:<m>``: the heights the two TCPs came to rest at in the last ``measure`` phase; see

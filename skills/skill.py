@@ -15,7 +15,8 @@ from pydrake.common.yaml import yaml_load_typed
 from skills.phases import GUARD_SIGNALS, HAND_POSTURES, Phase, Program, condition_error
 
 KINDS = ("sensing", "preparatory", "complex")
-FRAMES = ("world", "object", "item", "start", "start_object")
+FRAMES = ("world", "object", "object_axes", "item", "start", "start_object")
+OUTLINE_FRAMES = ("object", "object_axes", "start_object")  # the ones anchors may use
 
 
 @dc.dataclass
@@ -112,9 +113,9 @@ def validate_skill(s: Skill) -> Skill:
             if len(t.anchor) != 3 or any(abs(a) > 2.0 for a in t.anchor):
                 bad(where, f"{arm}: anchor {t.anchor} needs 3 values in [-2, 2]")
             for key in ("anchor", "per_depth", "per_thickness"):
-                if any(getattr(t, key)) and t.frame not in ("object", "start_object"):
-                    bad(where, f"{arm}: {key} needs frame 'object' or 'start_object', "
-                               f"not '{t.frame}'")
+                if any(getattr(t, key)) and t.frame not in OUTLINE_FRAMES:
+                    bad(where, f"{arm}: {key} needs frame 'object', 'object_axes' or "
+                               f"'start_object', not '{t.frame}'")
             for key in ("per_depth", "per_thickness"):
                 v = getattr(t, key)
                 if len(v) != 3 or any(abs(a) > 3.0 for a in v):

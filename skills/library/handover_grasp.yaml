@@ -156,6 +156,50 @@ phases:
     left: {frame: start, xyz: [0, 0, 0.08], stiffness: [60, 60, 60, 1500, 1500, 1500]}
     right: {frame: start, xyz: [0, 0, 0.08], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - {name: turn, include: rotate_90, when: 'uneven:0.001'}
+# ---- 0b. after a turn: square the book to the robot's axes (the twirl may stop short) ----------
+- name: square_approach
+  duration: 1.0
+  reobserve: true
+  when: 'uneven:0.001'
+  arms:
+    left: {xyz: [0.019, 0.203, 0.06], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [90, -85, -30, -85, -30, 0, 0]}
+    right: {xyz: [0.019, -0.203, 0.06], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [90, 0, 0, -85, -30, -85, -30]}
+- name: square_lower
+  duration: 0.4
+  when: 'uneven:0.001'
+  arms:
+    left: {xyz: [0.019, 0.203, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0]}
+    right: {xyz: [0.019, -0.203, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0]}
+- name: square_squeeze
+  duration: 1.0
+  when: 'uneven:0.001'
+  arms:
+    left: {xyz: [0.019, 0.088, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0], stiffness: [60, 60, 60, 400, 400, 1500]}
+    right: {xyz: [0.019, -0.088, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0], stiffness: [60, 60, 60, 400, 400, 1500]}
+- name: square_twirl
+  duration: 1.5
+  when: 'uneven:0.001'
+  arms:
+    left: {frame: object_axes, xyz: [0.019, 0.088, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0]}
+    right: {frame: object_axes, xyz: [0.019, -0.088, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0]}
+- name: square_settle
+  duration: 0.4
+  when: 'uneven:0.001'
+  arms:
+    left: {hold: true}
+    right: {hold: true}
+- name: square_release
+  duration: 0.5
+  when: 'uneven:0.001'
+  arms:
+    left: {frame: object_axes, xyz: [0.019, 0.203, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0]}
+    right: {frame: object_axes, xyz: [0.019, -0.203, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0]}
+- name: square_lift
+  duration: 0.4
+  when: 'uneven:0.001'
+  arms:
+    left: {frame: object_axes, xyz: [0.019, 0.203, 0.06], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: object_axes, xyz: [0.019, -0.203, 0.06], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 # ---- 1. squeeze near the far edge and lift: the book hangs from the tips ------------------------
 - name: approach
   duration: 1.2

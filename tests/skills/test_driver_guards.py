@@ -127,3 +127,29 @@ def test_felt_conditions_need_a_measure_phase_and_a_sane_threshold():
         phase_condition("uneven:0.001", size)
     with pytest.raises(ValueError, match="height difference must be in"):
         phase_condition("uneven:0.5", size, {"left": 0.79, "right": 0.788})
+
+
+@pytest.mark.parametrize("frame, yaw_deg", [("object", 20.0), ("object_axes", 0.0)])
+def test_object_axes_is_the_object_frame_squared_to_the_robots_axes(frame, yaw_deg):
+    """A book seen 20 deg askew: a target in ``object`` turns with it, one in ``object_axes``
+    keeps the robot's axes about the same centre (a twirl there squares the book)."""
+    driver = SkillDriver(["right"], np.full(6, 100.0))
+    sim = Simulator(driver)
+    ctx = sim.get_mutable_context()
+    driver.GetInputPort("right_arm.ee_pose").FixValue(ctx, START)
+    driver.GetInputPort("right_arm.wrench").FixValue(ctx, np.zeros(6))
+    driver.GetInputPort("object_pose").FixValue(ctx, [0.58, 0.01, 0.75, np.deg2rad(20.0)])
+    driver.GetInputPort("item_pose").FixValue(ctx, np.zeros(4))
+    driver.GetInputPort("object_size").FixValue(ctx, [0.17, 0.24, 0.03])
+    driver.GetInputPort("object_tilt").FixValue(ctx, [0.0])
+    ctx.get_mutable_abstract_state(0).set_value(driver.idle_memory({"right": START}))
+    driver.start(ctx, Program([Phase("reach", 0.2, {"right": ArmTarget(
+        xyz=[0.0, 0.1, 0.05], rpy=[0, 180, 0], frame=frame)})]))
+    sim.AdvanceTo(0.3)
+    pose = driver.memory(ctx).cmd["right"].pose
+    X = RigidTransform(RollPitchYaw(0, np.pi, 0), [0, 0, 0])
+    yaw = np.deg2rad(yaw_deg)
+    expected = [0.58 - 0.1 * np.sin(yaw), 0.01 + 0.1 * np.cos(yaw), 0.80]
+    np.testing.assert_allclose(pose[4:], expected, atol=1e-9)
+    R = RollPitchYaw(0, 0, yaw).ToRotationMatrix() @ X.rotation()
+    np.testing.assert_allclose(abs(np.dot(pose[:4], R.ToQuaternion().wxyz())), 1.0, atol=1e-9)

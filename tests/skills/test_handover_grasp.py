@@ -43,7 +43,11 @@ def test_handover_feels_the_edges_and_turns_a_book_whose_spine_faces_sideways():
     assert first > measured[0]
     assert [p.name for p in phases[first:first + len(turn)]] == [p.name for p in turn]
     assert {p.when for p in phases[first:first + len(turn)]} == {"uneven:0.001"}
-    assert phases[first + len(turn)].reobserve  # the squeeze re-reads the camera after a turn
+    assert phases[first + len(turn)].reobserve  # the camera is re-read after a turn
+    square = [p for p in phases if p.name.startswith("square_")]  # the twirl may stop short
+    assert square and {p.when for p in square} == {"uneven:0.001"}
+    assert {t.frame for t in phases[names.index("square_twirl")].arms.values()} == {"object_axes"}
+    assert names.index("square_lift") < names.index("approach", first + len(turn))
     assert [p.name for p in phases if p.log] == ["lift_book", "hold"]
 
 
