@@ -84,7 +84,8 @@ class DriverMemory:
     skill's frames ``object`` and ``item``; None until read), ``object_size`` (the outline's
     extent along the ``object`` frame's axes), ``windows``
     ([[t_start, t_end or None]] of the logged phases), ``events`` ([(name, t)]), ``done``,
-    ``felt`` ({arm: TCP z} when the last ``measure`` phase ended; None before).
+    ``felt`` ({arm: TCP z} when the last ``measure`` phase ended; None before), ``load``
+    (the load the hands carried then, N; None before).
 
     Drake copies abstract state on every update (``Value.Clone``/``SetFrom`` use deepcopy);
     ``__deepcopy__`` copies exactly the mutable parts (arrays, lists, dicts) and shares the
@@ -94,7 +95,7 @@ class DriverMemory:
 
     __slots__ = ("program", "phase", "t0", "cmd", "pose_from", "pose_to", "hand_from",
                  "hand_to", "object", "object_size", "item", "windows", "events", "done",
-                 "felt")
+                 "felt", "load")
     _ALIASES = {"from": "pose_from", "to": "pose_to"}
 
     def __init__(self, cmd: dict[str, ArmCommand]):
@@ -109,6 +110,7 @@ class DriverMemory:
         self.events: list[tuple[str, float]] = []
         self.done = True
         self.felt: dict[str, float] | None = None
+        self.load: float | None = None
 
     def __deepcopy__(self, memo) -> "DriverMemory":
         m = DriverMemory.__new__(DriverMemory)
@@ -122,6 +124,7 @@ class DriverMemory:
         m.windows = [list(w) for w in self.windows]
         m.events = list(self.events)  # (str, float) tuples
         m.felt = None if self.felt is None else dict(self.felt)
+        m.load = self.load
         return m
 
     def __getitem__(self, key: str):
@@ -190,7 +193,7 @@ class SkillDriver(LeafSystem):
         m = copy.deepcopy(self.memory(context))
         m.program, m.phase, m.t0 = program, -1, context.get_time()
         m.object = m.item = None
-        m.windows, m.events, m.done, m.felt = [], [], False, None
+        m.windows, m.events, m.done, m.felt, m.load = [], [], False, None, None
         context.get_mutable_abstract_state(self._state).set_value(m)
 
     # ---- update -------------------------------------------------------------------------
@@ -271,6 +274,8 @@ class SkillDriver(LeafSystem):
             if tgt.stiffness:
                 cmd.K = np.asarray(tgt.stiffness, float)
             cmd.W = np.asarray(tgt.wrench, float)
+            if tgt.wrench_per_load:
+                cmd.W = cmd.W + np.asarray(tgt.wrench_per_load, float) * (m.load or 0.0)
             if tgt.hand_deg:
                 m.hand_to[a] = np.deg2rad(tgt.hand_deg)
             elif tgt.hand:
@@ -325,6 +330,7 @@ class SkillDriver(LeafSystem):
                 m.windows[-1][1] = t
             if phase.measure:
                 m.felt = {a: float(self._in[a][0].Eval(context)[6]) for a in self._arms}
+                m.load = -float(sum(self._world_force(context, a)[2] for a in self._arms))
             self._enter(m, m.phase + 1, t, context)
 
     def _out(self, context, output: BasicVector, arm: str, key: str):

@@ -64,6 +64,9 @@ class ArmTarget:
     stiffness: list[float] = dc.field(default_factory=list)
     # Feed-forward wrench the TCP applies [N·m x3, N x3], world axes.
     wrench: list[float] = dc.field(default_factory=lambda: [0.0] * 6)
+    # Added to ``wrench`` per newton of the load the hands carried when the last ``measure``
+    # phase ended (6 values; empty: none), e.g. a squeeze that grows with the book's weight.
+    wrench_per_load: list[float] = dc.field(default_factory=list)
     # Hand posture name (see HAND_POSTURES) or 7 joint angles (deg); empty: keep.
     hand: str = ""
     hand_deg: list[float] = dc.field(default_factory=list)
@@ -153,8 +156,10 @@ class Phase:
     # Run only if the camera's outline (or what the tips felt) meets this condition (see
     # phase_condition; checked when the phase starts, after any reobserve); "" always runs.
     when: str = ""
-    # When the phase ends, remember each arm's TCP height (measured, not commanded): the
-    # conditions uneven/level compare them (e.g. where two fingertips came to rest on a book).
+    # When the phase ends, remember each arm's TCP height (measured, not commanded), which the
+    # conditions uneven/level compare (e.g. where two fingertips came to rest on a book), and
+    # the load the hands carry together (minus the wrists' summed world-z force, N), which
+    # ``wrench_per_load`` scales with.
     measure: bool = False
     # Stand for another (shipped) skill's phases, each under this phase's ``when`` (which
     # replaces theirs); its other fields must be left empty. Expanded by Skill.program().

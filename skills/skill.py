@@ -129,6 +129,11 @@ def validate_skill(s: Skill) -> Skill:
                 bad(where, f"{arm}: stiffness needs 6 values >= 0")
             if len(t.wrench) != 6:
                 bad(where, f"{arm}: wrench needs 6 values")
+            if t.wrench_per_load and (len(t.wrench_per_load) != 6
+                                      or max(map(abs, t.wrench_per_load)) > 5.0):
+                bad(where, f"{arm}: wrench_per_load needs 6 values in [-5, 5] per newton")
+            if any(t.wrench_per_load) and not any(p.measure for p in s.phases[:i]):
+                bad(where, f"{arm}: wrench_per_load needs a 'measure' phase before it")
             if t.hand_deg and len(t.hand_deg) != 7:
                 bad(where, f"{arm}: hand_deg needs 7 joint angles")
         g = ph.guard

@@ -2,8 +2,8 @@
 # book is squeezed between one fingertip of each hand, lifted so that it hangs, stood up on the
 # edge that faced the robot, gripped at one corner by the left hand while the right hand lets
 # go, and taken from above by a right-hand pinch of its top edge (the edge that faced away).
-# Which edge the right hand ends up holding therefore depends on the state (with the prelude
-# turn below): the spine in states open and top, the fore-edge in binding and bottom (tabletop
+# Which edge the right hand ends up holding therefore depends on the state (with the turn of
+# step 0): the spine in states open and top, the fore-edge in binding and bottom (tabletop
 # grasp: always the spine). Only the camera (object frame, outline, the face's tilt) and
 # measured forces are used; never which edge is which.
 #
@@ -22,12 +22,21 @@
 #     misjudged every book wider than long (its spine is the short side) and guessed on
 #     nearly square ones; it failed 11 of 12 trials on the three such books of the wider
 #     ranges' seed-0 sample. The approach below re-reads the camera.
+#  0b. after a turn, square the book: the twirl stops up to 16 deg short on thin books (their
+#     tips slip), and a book squeezed that far off the axes hung twisted and dropped out while
+#     the left hand gripped. rotate_90's tips take the book's edges again and travel to where
+#     they would be on a book lying square (targets in the frame object_axes: the camera's
+#     centre, the robot's axes). Measured: 8.3 and 13.5 deg off turn into 0.7 and 5.9 deg; a
+#     few degrees off stay (the springs' lag). A turn that stopped more than 45 deg short is
+#     squared to the wrong axis (seen once: a 2.4 cm, 22 cm wide book whose right tip rode up
+#     the spine onto the cover during the twirl).
 #  1. squeeze + hang: the left hand's outer finger (1) and the right hand's finger 1 straight,
 #     the others bent back; the tips squeeze the book's left and right edges (object frame
 #     +-y, 14 N of force control, zero y stiffness, loaded across the finger so that its joints
 #     carry nothing) 3.4 cm from the far edge. The TCP goes to -6 mm + 0.4 thickness; the
-#     fingertip sphere's centre sits ~1 cm above the TCP, so it is at mid-thickness on a 4 cm
-#     book and rests on the table (its 12 mm radius) on books under ~2.4 cm. (At 4 mm + 0.2
+#     fingertip sphere's centre is at the TCP (measured within 0.5 mm, finger straight, hand
+#     pointing down), so it rests on the table (its 12 mm radius) under books up to 4.5 cm,
+#     and the finger's capsule above it meets the top board's edge. (At 4 mm + 0.2
 #     thickness the spheres met the top board's edge, a few mm below the top face of a thin
 #     book, and slid off it towards the robot while the book was stood up.) The left palm is
 #     over the book, so its thumb and finger 3 are free for step 3. Lifting 0.27 m makes the
@@ -44,8 +53,11 @@
 #     cover, and a thin book stood on its edge is stable only while the tips hold it: once the
 #     right tip let go (or slipped off its end face's edge during the hand-off), it fell over
 #     about its end or twisted about the left hand's grip (traced: 1.3-1.7 cm books). A hanging
-#     book hangs below the tips instead. The left hand turns 50 deg about its fingertip, still
-#     squeezing 14 N, swings its thumb and finger 3 down and closes them in 2 s (in 1 s the
+#     book hangs below the tips instead. The hands feel its weight while it hangs ("measure"
+#     on phase hang) and squeeze from now on with 12 N + 1 N per newton of it (14 N before:
+#     books of 0.8-1.1 kg slid out of the tips while the left hand gripped; 2 x 14 N x the
+#     covers' friction 0.35-0.6 is 10-17 N against their 8-11 N of weight; "wrench_per_load").
+#     The left hand turns 50 deg about its fingertip, still squeezing, swings its thumb and finger 3 down and closes them in 2 s (in 1 s the
 #     closing fingers swung the hanging book past vertical and out of the grip) with the
 #     knuckle at 15 deg, which puts finger 3 opposite the thumb: at 0 deg they press 1.6 cm
 #     apart along the book, and that couple twisted the standing book about the vertical once
@@ -224,6 +236,7 @@ phases:
     right: {frame: start, xyz: [0, 0, 0.27], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
 - name: hang
   duration: 1.0
+  measure: true
   arms:
     left: {hold: true}
     right: {hold: true}
@@ -238,19 +251,19 @@ phases:
   duration: 1.0
   when: thinner:0.025
   arms:
-    left: {frame: start_object, xyz: [-0.0303, -0.0109, 0], rpy: [0, 0, 50], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
-    right: {hold: true}
+    left: {frame: start_object, xyz: [-0.0303, -0.0109, 0], rpy: [0, 0, 50], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -12, 0], wrench_per_load: [0, 0, 0, 0, -1, 0]}
+    right: {frame: start, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 12, 0], wrench_per_load: [0, 0, 0, 0, 1, 0]}
 - name: air_fingers_down
   duration: 0.8
   when: thinner:0.025
   arms:
-    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0], hand_deg: [15, 0, 0, -20, 0, -20, 0]}
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -12, 0], wrench_per_load: [0, 0, 0, 0, -1, 0], hand_deg: [15, 0, 0, -20, 0, -20, 0]}
     right: {hold: true}
 - name: air_grip
   duration: 2.0
   when: thinner:0.025
   arms:
-    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0], hand_deg: [15, 0, 0, 25, 10, 25, 10]}
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -12, 0], wrench_per_load: [0, 0, 0, 0, -1, 0], hand_deg: [15, 0, 0, 25, 10, 25, 10]}
     right: {hold: true}
 - name: air_resync
   duration: 0.1

@@ -153,3 +153,29 @@ def test_object_axes_is_the_object_frame_squared_to_the_robots_axes(frame, yaw_d
     np.testing.assert_allclose(pose[4:], expected, atol=1e-9)
     R = RollPitchYaw(0, 0, yaw).ToRotationMatrix() @ X.rotation()
     np.testing.assert_allclose(abs(np.dot(pose[:4], R.ToQuaternion().wxyz())), 1.0, atol=1e-9)
+
+
+def test_a_measure_phase_records_the_load_and_a_squeeze_can_grow_with_it():
+    """Both wrists pulled down by 4 N (hand frame pointing down: +4 N along its z): the hands
+    carry 8 N; a squeeze of 12 N + 1 N per newton of load then pushes 20 N."""
+    driver = SkillDriver(["left", "right"], np.full(6, 100.0))
+    sim = Simulator(driver)
+    ctx = sim.get_mutable_context()
+    for arm in ("left", "right"):
+        driver.GetInputPort(f"{arm}_arm.ee_pose").FixValue(ctx, START)
+        driver.GetInputPort(f"{arm}_arm.wrench").FixValue(ctx, [0, 0, 0, 0, 0, 4.0])
+    driver.GetInputPort("object_pose").FixValue(ctx, [0.58, 0, 0.75, 0])
+    driver.GetInputPort("item_pose").FixValue(ctx, np.zeros(4))
+    driver.GetInputPort("object_size").FixValue(ctx, [0.17, 0.24, 0.03])
+    driver.GetInputPort("object_tilt").FixValue(ctx, [0.0])
+    ctx.get_mutable_abstract_state(0).set_value(
+        driver.idle_memory({"left": START, "right": START}))
+    squeeze = ArmTarget(frame="start", wrench=[0, 0, 0, 0, -12, 0],
+                        wrench_per_load=[0, 0, 0, 0, -1, 0])
+    driver.start(ctx, Program([
+        Phase("hang", 0.1, {"left": ArmTarget(hold=True)}, measure=True),
+        Phase("grip", 1.0, {"left": squeeze})]))
+    sim.AdvanceTo(0.3)
+    m = driver.memory(ctx)
+    assert m.load == pytest.approx(8.0)
+    np.testing.assert_allclose(m.cmd["left"].W, [0, 0, 0, 0, -20.0, 0])

@@ -33,7 +33,7 @@ def test_handover_feels_the_edges_and_turns_a_book_whose_spine_faces_sideways():
     phases = s.program().phases
     names = [p.name for p in phases]
     measured = [i for i, p in enumerate(phases) if p.measure]
-    assert [names[i] for i in measured] == ["probe_rest"]  # after both tips landed
+    assert [names[i] for i in measured] == ["probe_rest", "hang"]  # after both tips landed
     assert names.index("probe_land_left") < names.index("probe_land_right") < measured[0]
     for n in ("probe_land_left", "probe_land_right"):  # each tip stops on contact
         g = phases[names.index(n)].guard
@@ -72,8 +72,13 @@ def test_thin_books_are_gripped_in_the_air_thick_ones_stood_up_first():
     assert names.index("air_grip") < names.index("set_down") < names.index("left_grip")
     grip = {p.name: p for p in program}["air_grip"].arms["left"]
     assert grip.hand_deg[0] > 0  # the knuckle turned: finger 3 opposite the thumb, no twist
-    for n in ("air_yaw", "air_fingers_down", "air_grip"):  # the squeeze holds it meanwhile
-        assert {p.name: p for p in program}[n].arms["left"].wrench[4] == -14
+    by_name = {p.name: p for p in program}
+    assert by_name["hang"].measure  # the hands feel the hanging book's weight
+    for n in ("air_yaw", "air_fingers_down", "air_grip"):  # the squeeze holds it meanwhile,
+        left = by_name[n].arms["left"]  # harder the heavier the book
+        assert left.wrench[4] == -12 and left.wrench_per_load[4] == -1
+    right = by_name["air_yaw"].arms["right"]  # the right tip pushes back as hard
+    assert right.wrench[4] == 12 and right.wrench_per_load[4] == 1
 
 
 @pytest.mark.slow
@@ -125,6 +130,20 @@ def test_handover_lifts_a_nearly_square_book_whose_spine_faces_sideways():
     the squeeze met the spine and the book slid out of it as it swung up (0 of 4 states)."""
     draw = benchmark_book(0, 13)
     assert abs(draw.params.width - draw.params.length) < 0.002
+    r = run_trial(TASK, "top", draw)
+    assert r["healthy"]
+    assert r["success"], r["reason"]
+    assert r["median_force_N"] == pytest.approx(draw.params.mass * 9.81, rel=0.25)
+    assert r["book_z_rise_m"] > 0.05
+
+
+@pytest.mark.slow
+def test_handover_lifts_a_heavy_thin_book_after_the_turn():
+    """A 1.9 cm, 1.07 kg book in state top (benchmarks/grasp.py --task handover_grasp --seed 1,
+    book 4): it slid out of a 14 N squeeze while the left hand gripped it in the air; the
+    squeeze now grows with the weight the hands felt while it hung (12 N + 1 N per N)."""
+    draw = benchmark_book(1, 4)
+    assert draw.params.thickness < 0.02 and draw.params.mass > 1.0
     r = run_trial(TASK, "top", draw)
     assert r["healthy"]
     assert r["success"], r["reason"]

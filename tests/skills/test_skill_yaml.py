@@ -117,6 +117,22 @@ def test_bad_include_is_refused_by_name(tmp_path, phase, msg):
         load_skill(path)
 
 
+@pytest.mark.parametrize("phases, msg", [
+    ("- {name: grip, arms: {left: {wrench_per_load: [0, 0, 0, 0, -1, 0]}}}",
+     "wrench_per_load needs a 'measure' phase before it"),
+    ("- {name: hang, measure: true}\n- {name: grip, arms: {left: {wrench_per_load: [0, -1]}}}",
+     "wrench_per_load needs 6 values"),
+    ("- {name: hang, measure: true}\n"
+     "- {name: grip, arms: {left: {wrench_per_load: [0, 0, 0, 0, -9, 0]}}}",
+     r"wrench_per_load needs 6 values in \[-5, 5\]"),
+])
+def test_bad_load_scaled_wrench_is_refused_by_name(tmp_path, phases, msg):
+    path = tmp_path / "a.yaml"
+    path.write_text(f"name: a\nphases:\n{phases}\n")
+    with pytest.raises(ValueError, match=msg):
+        load_skill(path)
+
+
 def test_unknown_prelude_skill_is_named_when_the_program_is_built(tmp_path):
     path = tmp_path / "a.yaml"
     path.write_text("name: a\nprelude: {skill: levitate}\n")
