@@ -85,15 +85,15 @@
 #     closes, stiff again: fingers on one cover, thumb on the other. The left hand opens and
 #     leaves; the right lifts 6 cm and holds (logged).
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
-# Measured (benchmarks/grasp.py --task handover_grasp_nominal --n 20 --seed 0; README, "Skill
-# hierarchies"): 80/80 (before the thin-book path of step 1c 78/80, before the squeeze height,
-# tip-up and re-read pinch 56/80). On the wider books (--task handover_grasp) 59/80: binding 16,
-# top 14, open 14, bottom 15 (before 1c 45/80); 58 of the 64 trials on books longer than wide
-# and thicker than 1.3 cm. Known failures: books wider than long or nearly square (the outline
-# points the turn the wrong way, or cannot tell, and a tip squeezes the round spine: 1 of 12),
-# a 1.3 cm, 28 cm long book (the left fingertip slides onto the top corner as the hand turns
-# and slips off it when the grip closes: 0 of 4), a 0.32 kg, 12.7 cm wide one after the turn
-# (it hangs at 15 deg and is gripped at 70 deg: 2 of 4).
+# Measured (benchmarks/grasp.py --task handover_grasp --n 20, seeds 0 and 1; README, "Skill
+# hierarchies"): on the wider books seed 0 69/80 (binding 17, top 18, open 18, bottom 16),
+# seed 1 70/80 (19, 17, 18, 16); with the camera's outline deciding the turn, no squaring and
+# a constant air squeeze 59/80 and 66/80. Former ranges (--task handover_grasp_nominal
+# --seed 0): 80/80 (also before). Known failures: thin heavy books with little cover friction
+# (a 1.8 cm, 1.02 kg book at friction 0.35 slides out of the squeeze as it swings up), light
+# narrow thin books that hang flat (15 deg) and are lost while the left hand grips, turns
+# that stop 50 deg short (the twirl's tip rides up the spine onto the cover), the 1.3 cm book
+# at bottom.
 name: handover_grasp
 kind: complex
 description: (feel the edges; turn a book whose spine faces sideways first) squeeze near the far edge, lift so it hangs, roll it up between the tips, stand it on its near edge, the left hand grips a corner, the right pinches the top

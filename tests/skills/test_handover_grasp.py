@@ -26,6 +26,16 @@ def benchmark_book(seed: int, index: int, task=TASK):
     return [draw_object(rng, task) for _ in range(index + 1)][-1]
 
 
+def assert_held(task, state: str, draw) -> None:
+    """Run the task's handover on ``draw`` in ``state``: held by its measured weight, and (the
+    experimenter's ground truth) off the table."""
+    r = run_trial(task, state, draw)
+    assert r["healthy"]
+    assert r["success"], r["reason"]
+    assert r["median_force_N"] == pytest.approx(draw.params.mass * 9.81, rel=0.25)
+    assert r["book_z_rise_m"] > 0.05
+
+
 def test_handover_feels_the_edges_and_turns_a_book_whose_spine_faces_sideways():
     s = get_skill("handover_grasp")
     assert s.kind == "complex" and s.produces_grasp and not s.requires_grasp
@@ -130,11 +140,7 @@ def test_handover_lifts_a_nearly_square_book_whose_spine_faces_sideways():
     the squeeze met the spine and the book slid out of it as it swung up (0 of 4 states)."""
     draw = benchmark_book(0, 13)
     assert abs(draw.params.width - draw.params.length) < 0.002
-    r = run_trial(TASK, "top", draw)
-    assert r["healthy"]
-    assert r["success"], r["reason"]
-    assert r["median_force_N"] == pytest.approx(draw.params.mass * 9.81, rel=0.25)
-    assert r["book_z_rise_m"] > 0.05
+    assert_held(TASK, "top", draw)
 
 
 @pytest.mark.slow
@@ -144,11 +150,7 @@ def test_handover_lifts_a_heavy_thin_book_after_the_turn():
     squeeze now grows with the weight the hands felt while it hung (12 N + 1 N per N)."""
     draw = benchmark_book(1, 4)
     assert draw.params.thickness < 0.02 and draw.params.mass > 1.0
-    r = run_trial(TASK, "top", draw)
-    assert r["healthy"]
-    assert r["success"], r["reason"]
-    assert r["median_force_N"] == pytest.approx(draw.params.mass * 9.81, rel=0.25)
-    assert r["book_z_rise_m"] > 0.05
+    assert_held(TASK, "top", draw)
 
 
 @pytest.mark.slow
@@ -157,11 +159,7 @@ def test_handover_lifts_a_book_thinner_than_two_centimetres():
     stood on its edge, it leant, twisted about the left hand's corner grip and fell over."""
     draw = benchmark_book(0, 9)
     assert draw.params.thickness == pytest.approx(0.0145, abs=1e-3)
-    r = run_trial(TASK, "binding", draw)
-    assert r["healthy"]
-    assert r["success"], r["reason"]
-    assert r["median_force_N"] == pytest.approx(draw.params.mass * 9.81, rel=0.25)
-    assert r["book_z_rise_m"] > 0.05
+    assert_held(TASK, "binding", draw)
 
 
 @pytest.mark.slow
@@ -172,7 +170,4 @@ def test_handover_lifts_a_thin_light_narrow_book():
     draw = benchmark_book(0, 17, NOMINAL)
     assert draw.params.thickness == pytest.approx(0.0225, abs=1e-3)
     assert draw.params.mass == pytest.approx(0.42, abs=0.01)
-    r = run_trial(NOMINAL, "binding", draw)
-    assert r["healthy"]
-    assert r["success"], r["reason"]
-    assert r["book_z_rise_m"] > 0.05
+    assert_held(NOMINAL, "binding", draw)
