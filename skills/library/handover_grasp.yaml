@@ -28,8 +28,8 @@
 #     they would be on a book lying square (targets in the frame object_axes: the camera's
 #     centre, the robot's axes). Measured: 8.3 and 13.5 deg off turn into 0.7 and 5.9 deg; a
 #     few degrees off stay (the springs' lag). A turn that stopped more than 45 deg short is
-#     squared to the wrong axis (seen once: a 2.4 cm, 22 cm wide book whose right tip rode up
-#     the spine onto the cover during the twirl).
+#     squared to the wrong axis (three trials of the two 80-trial samples; traced on a 2.4 cm,
+#     22 cm wide book: its right tip rode up the spine onto the cover during the twirl).
 #  1. squeeze + hang: the left hand's outer finger (1) and the right hand's finger 1 straight,
 #     the others bent back; the tips squeeze the book's left and right edges (object frame
 #     +-y, 14 N of force control, zero y stiffness, loaded across the finger so that its joints
