@@ -14,21 +14,30 @@ from skills.phases import ArmTarget, Guard, Phase, Program, phase_condition
 START = pose_to_vector(RigidTransform(RollPitchYaw(0, np.pi, 0), [0.5, -0.2, 0.9]))
 
 
+def fixed_driver(poses: dict, force_z: float = 0.0, object_pose=(0.58, 0, 0.75, 0),
+                 size=(0.17, 0.24, 0.03), tilt_deg: float = 0.0):
+    """A driver for the arms in ``poses`` (measured TCP poses), its inputs fixed: each wrist
+    reads ``force_z`` along the hand's z, the camera the given object pose, outline and tilt.
+    Returns (driver, simulator, context), the driver idle at ``poses``."""
+    driver = SkillDriver(list(poses), np.full(6, 100.0))
+    sim = Simulator(driver)
+    ctx = sim.get_mutable_context()
+    for arm, pose in poses.items():
+        driver.GetInputPort(f"{arm}_arm.ee_pose").FixValue(ctx, pose)
+        driver.GetInputPort(f"{arm}_arm.wrench").FixValue(ctx, [0, 0, 0, 0, 0, force_z])
+    driver.GetInputPort("object_pose").FixValue(ctx, list(object_pose))
+    driver.GetInputPort("item_pose").FixValue(ctx, np.zeros(4))
+    driver.GetInputPort("object_size").FixValue(ctx, list(size))
+    driver.GetInputPort("object_tilt").FixValue(ctx, [tilt_deg])
+    ctx.get_mutable_abstract_state(0).set_value(driver.idle_memory(poses))
+    return driver, sim, ctx
+
+
 def run(guard: Guard | None, tilt_deg: float, force_z: float = 0.0, seconds: float = 0.3,
         when: str = "", size=(0.17, 0.24, 0.03)):
     """Run a 1 s phase with ``guard`` (and condition ``when``) then a hold; return the memory
     after ``seconds``."""
-    driver = SkillDriver(["right"], np.full(6, 100.0))
-    sim = Simulator(driver)
-    ctx = sim.get_mutable_context()
-    driver.GetInputPort("right_arm.ee_pose").FixValue(ctx, START)
-    driver.GetInputPort("right_arm.wrench").FixValue(ctx, [0, 0, 0, 0, 0, force_z])
-    driver.GetInputPort("object_pose").FixValue(ctx, [0.58, 0, 0.75, 0])
-    driver.GetInputPort("item_pose").FixValue(ctx, np.zeros(4))
-    driver.GetInputPort("object_size").FixValue(ctx, list(size))
-    driver.GetInputPort("object_tilt").FixValue(ctx, [tilt_deg])
-    m = driver.idle_memory({"right": START})
-    ctx.get_mutable_abstract_state(0).set_value(m)
+    driver, sim, ctx = fixed_driver({"right": START}, force_z, size=size, tilt_deg=tilt_deg)
     driver.start(ctx, Program([
         Phase("push", 1.0, {"right": ArmTarget(xyz=[0.1, 0, 0], frame="start")}, guard=guard,
               when=when),
@@ -84,19 +93,9 @@ def test_unknown_condition_is_refused_by_name():
 def run_two_arms(z_left: float, z_right: float, when: str, seconds: float = 0.5):
     """A ``measure`` phase (0.1 s) with the two TCPs held at the given heights, then a 1 s
     phase under ``when``; return the memory after ``seconds``."""
-    driver = SkillDriver(["left", "right"], np.full(6, 100.0))
-    sim = Simulator(driver)
-    ctx = sim.get_mutable_context()
-    starts = {}
-    for arm, z in (("left", z_left), ("right", z_right)):
-        starts[arm] = pose_to_vector(RigidTransform(RollPitchYaw(0, np.pi, 0), [0.5, 0.2, z]))
-        driver.GetInputPort(f"{arm}_arm.ee_pose").FixValue(ctx, starts[arm])
-        driver.GetInputPort(f"{arm}_arm.wrench").FixValue(ctx, np.zeros(6))
-    driver.GetInputPort("object_pose").FixValue(ctx, [0.58, 0, 0.75, 0])
-    driver.GetInputPort("item_pose").FixValue(ctx, np.zeros(4))
-    driver.GetInputPort("object_size").FixValue(ctx, [0.17, 0.24, 0.03])
-    driver.GetInputPort("object_tilt").FixValue(ctx, [0.0])
-    ctx.get_mutable_abstract_state(0).set_value(driver.idle_memory(starts))
+    driver, sim, ctx = fixed_driver({
+        arm: pose_to_vector(RigidTransform(RollPitchYaw(0, np.pi, 0), [0.5, 0.2, z]))
+        for arm, z in (("left", z_left), ("right", z_right))})
     hold = {a: ArmTarget(hold=True) for a in ("left", "right")}
     driver.start(ctx, Program([
         Phase("land", 0.1, hold, measure=True),
@@ -133,16 +132,8 @@ def test_felt_conditions_need_a_measure_phase_and_a_sane_threshold():
 def test_object_axes_is_the_object_frame_squared_to_the_robots_axes(frame, yaw_deg):
     """A book seen 20 deg askew: a target in ``object`` turns with it, one in ``object_axes``
     keeps the robot's axes about the same centre (a twirl there squares the book)."""
-    driver = SkillDriver(["right"], np.full(6, 100.0))
-    sim = Simulator(driver)
-    ctx = sim.get_mutable_context()
-    driver.GetInputPort("right_arm.ee_pose").FixValue(ctx, START)
-    driver.GetInputPort("right_arm.wrench").FixValue(ctx, np.zeros(6))
-    driver.GetInputPort("object_pose").FixValue(ctx, [0.58, 0.01, 0.75, np.deg2rad(20.0)])
-    driver.GetInputPort("item_pose").FixValue(ctx, np.zeros(4))
-    driver.GetInputPort("object_size").FixValue(ctx, [0.17, 0.24, 0.03])
-    driver.GetInputPort("object_tilt").FixValue(ctx, [0.0])
-    ctx.get_mutable_abstract_state(0).set_value(driver.idle_memory({"right": START}))
+    driver, sim, ctx = fixed_driver({"right": START},
+                                    object_pose=(0.58, 0.01, 0.75, np.deg2rad(20.0)))
     driver.start(ctx, Program([Phase("reach", 0.2, {"right": ArmTarget(
         xyz=[0.0, 0.1, 0.05], rpy=[0, 180, 0], frame=frame)})]))
     sim.AdvanceTo(0.3)
@@ -158,18 +149,7 @@ def test_object_axes_is_the_object_frame_squared_to_the_robots_axes(frame, yaw_d
 def test_a_measure_phase_records_the_load_and_a_squeeze_can_grow_with_it():
     """Both wrists pulled down by 4 N (hand frame pointing down: +4 N along its z): the hands
     carry 8 N; a squeeze of 12 N + 1 N per newton of load then pushes 20 N."""
-    driver = SkillDriver(["left", "right"], np.full(6, 100.0))
-    sim = Simulator(driver)
-    ctx = sim.get_mutable_context()
-    for arm in ("left", "right"):
-        driver.GetInputPort(f"{arm}_arm.ee_pose").FixValue(ctx, START)
-        driver.GetInputPort(f"{arm}_arm.wrench").FixValue(ctx, [0, 0, 0, 0, 0, 4.0])
-    driver.GetInputPort("object_pose").FixValue(ctx, [0.58, 0, 0.75, 0])
-    driver.GetInputPort("item_pose").FixValue(ctx, np.zeros(4))
-    driver.GetInputPort("object_size").FixValue(ctx, [0.17, 0.24, 0.03])
-    driver.GetInputPort("object_tilt").FixValue(ctx, [0.0])
-    ctx.get_mutable_abstract_state(0).set_value(
-        driver.idle_memory({"left": START, "right": START}))
+    driver, sim, ctx = fixed_driver({"left": START, "right": START}, force_z=4.0)
     squeeze = ArmTarget(frame="start", wrench=[0, 0, 0, 0, -12, 0],
                         wrench_per_load=[0, 0, 0, 0, -1, 0])
     driver.start(ctx, Program([
