@@ -41,6 +41,14 @@
 #     book, and slid off it towards the robot while the book was stood up.) The left palm is
 #     over the book, so its thumb and finger 3 are free for step 3. Lifting 0.27 m makes the
 #     book hang from the line through the tips, its robot-facing edge down.
+#     The squeeze follows the book's weight: after 3 cm of lift the hands feel the load
+#     ("weigh", a measure phase; measured 60 % of the weight on 21 cm wide books whose near
+#     edge is still on the table, 80-99 % on 12.7 cm wide ones) and squeeze with 5 N + 1.4 N
+#     per newton of it for the rest of the lift (the heaviest books about 14 N as before, a
+#     0.32 kg one 9 N), and with 5 N + 0.9 N per newton of the hanging weight (the load
+#     "hang" measures) during the tip-up. At a constant 14 N, the two contacts of each tip
+#     (the sphere below, the capsule at the top board) held a 1.7 cm, 0.32 kg, 12.7 cm wide
+#     book by friction as flat as 15 deg, and the left hand lost it in every state.
 #  1b. tip up: both hands pitch by up to 25 deg about the fingertip line until the camera sees
 #     the face 78 deg steep (tilt guard); the book, held by sticking friction, turns with the
 #     tips. Friction at the tips holds a light, narrow book where it stops swinging (54-59 deg
@@ -62,9 +70,23 @@
 #     knuckle at 15 deg, which puts finger 3 opposite the thumb: at 0 deg they press 1.6 cm
 #     apart along the book, and that couple twisted the standing book about the vertical once
 #     the right tip had gone.
-#  2. set down + stand up: lower until the left wrist no longer carries the book (guard), then
-#     both tips move towards the robot, still squeezing, until the camera sees the face
-#     vertical (tilt guard, 89 deg): the book turns about its bottom edge and stands on it.
+#  2. set down + stand up (books from 2.5 cm; a thin book, already gripped, is lowered as
+#     before: 9 cm/s until the left wrist no longer carries it). Lower quickly to about 3 cm
+#     above where the edge of a vertically hanging book would touch (0.28 m less the outline's
+#     depth: per_depth), then at 2 cm/s until the left wrist no longer carries it (guard). A
+#     narrow thick book hangs from the tips like a pendulum, the tips near its bottom cover and
+#     its centre of mass only 3 cm towards the robot: traced, a 4.7 cm, 0.22 kg one swung
+#     between 35 and 68 deg for seconds; lowered at 9 cm/s, it touched at the flat end of a
+#     swing and lay flat. Lowered slowly, it touches near its lowest, steepest point.
+#     If the camera sees the face less than 72 deg steep ("raise"), both hands carry 40 % of
+#     the weight they felt at the hang (force control up, no z stiffness: wrench_per_load)
+#     while they move 5 cm towards the robot: the tips hold the book W - 3.4 cm from the edge
+#     it stands on and its centre of mass is W/2 from it, so 80 % of its weight lifted there
+#     outweighs gravity's turn about that edge, and the book turns up instead of sliding. (Narrow
+#     books of 0.7-0.86 kg landed at 50-63 deg, sagged to 40-46 and the stiff stand-up pushed
+#     them along the table: 0 of 3.) The targets then re-sync to where the hands are. Then both
+#     tips move towards the robot, still squeezing, until the camera sees the face slightly
+#     past vertical (tilt guard, 92 deg): the book turns about its bottom edge and stands on it.
 #  3. hand-off: the squeeze softens to 5 N and the right tip becomes a stiff wall (2 mm
 #     preload), the left hand turns 35 deg about its fingertip (vertical axis), which brings its
 #     thumb behind the far cover and its finger 3 in front of the near one; both swing down
@@ -229,11 +251,22 @@ phases:
   arms:
     left: {xyz: [-0.015, 0.017, -0.006], per_thickness: [0, 0, 0.4], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
     right: {xyz: [-0.015, -0.083, -0.006], per_thickness: [0, 0, 0.4], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
-- name: lift
-  duration: 3.0
+- name: lift_weigh
+  duration: 0.6
   arms:
-    left: {frame: start, xyz: [0, 0, 0.27], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
-    right: {frame: start, xyz: [0, 0, 0.27], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+    left: {frame: start, xyz: [0, 0, 0.03], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
+    right: {frame: start, xyz: [0, 0, 0.03], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+- name: weigh
+  duration: 0.4
+  measure: true
+  arms:
+    left: {hold: true}
+    right: {hold: true}
+- name: lift
+  duration: 2.6
+  arms:
+    left: {frame: start, xyz: [0, 0, 0.24], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0], wrench_per_load: [0, 0, 0, 0, -1.4, 0]}
+    right: {frame: start, xyz: [0, 0, 0.24], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 5, 0], wrench_per_load: [0, 0, 0, 0, 1.4, 0]}
 - name: hang
   duration: 1.0
   measure: true
@@ -243,8 +276,8 @@ phases:
 - name: tip_up
   duration: 1.5
   arms:
-    left: {frame: start, xyz: [0, 0, 0], rpy: [0, -25, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
-    right: {frame: start, xyz: [0, 0, 0], rpy: [0, -25, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+    left: {frame: start, xyz: [0, 0, 0], rpy: [0, -25, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0], wrench_per_load: [0, 0, 0, 0, -0.9, 0]}
+    right: {frame: start, xyz: [0, 0, 0], rpy: [0, -25, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 5, 0], wrench_per_load: [0, 0, 0, 0, 0.9, 0]}
   guard: {signal: tilt, above: 78.0}
 # ---- 1c. books under 2.5 cm: the left hand grips the head-top corner while the book hangs --------
 - name: air_yaw
@@ -273,24 +306,60 @@ phases:
     right: {hold: true}
   guard: {arm: left, axis: 2, above: -1000}
 # ---- 2. set it down on its robot-facing edge, stand it up (camera tilt guard) -------------------
-- name: set_down
+- name: set_down_thin
   duration: 3.0
+  when: thinner:0.025
   arms:
     left: {frame: start, xyz: [0, 0, -0.27], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
     right: {frame: start, xyz: [0, 0, -0.27], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+  guard: {arm: left, axis: 2, above: -0.4}
+- name: set_down_near
+  duration: 2.0
+  when: thicker:0.025
+  arms:
+    left: {frame: start_object, xyz: [0, 0, -0.28], per_depth: [0, 0, 1.0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
+    right: {frame: start_object, xyz: [0, 0, -0.28], per_depth: [0, 0, 1.0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+  guard: {arm: left, axis: 2, above: -0.4}
+- name: set_down
+  duration: 4.0
+  when: thicker:0.025
+  arms:
+    left: {frame: start, xyz: [0, 0, -0.08], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
+    right: {frame: start, xyz: [0, 0, -0.08], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
   guard: {arm: left, axis: 2, above: -0.4}
 - name: settle
   duration: 0.5
   arms:
     left: {hold: true}
     right: {hold: true}
+- name: raise
+  duration: 2.0
+  when: thicker:0.025
+  arms:
+    left: {frame: start_object, xyz: [-0.05, 0, 0], stiffness: [60, 60, 60, 600, 0, 0], wrench: [0, 0, 0, 0, -14, 0], wrench_per_load: [0, 0, 0, 0, 0, 0.4]}
+    right: {frame: start_object, xyz: [-0.05, 0, 0], stiffness: [60, 60, 60, 600, 0, 0], wrench: [0, 0, 0, 0, 14, 0], wrench_per_load: [0, 0, 0, 0, 0, 0.4]}
+  guard: {signal: tilt, above: 72}
+- name: raise_resync_l
+  duration: 0.1
+  when: thicker:0.025
+  arms:
+    left: {hold: true}
+    right: {hold: true}
+  guard: {arm: left, axis: 2, above: -1000}
+- name: raise_resync_r
+  duration: 0.1
+  when: thicker:0.025
+  arms:
+    left: {hold: true}
+    right: {hold: true}
+  guard: {arm: right, axis: 2, above: -1000}
 - name: stand_up
   duration: 2.5
   when: thicker:0.025
   arms:
     left: {frame: start_object, xyz: [-0.10, 0, -0.01], stiffness: [60, 60, 60, 600, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
     right: {frame: start_object, xyz: [-0.10, 0, -0.01], stiffness: [60, 60, 60, 600, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
-  guard: {signal: tilt, above: 89.0}
+  guard: {signal: tilt, above: 92.0}
 - name: settle_2
   duration: 0.5
   when: thicker:0.025

@@ -1,8 +1,10 @@
 """The complex skill handover_grasp: held from a state where the book stands on its round
 spine (the left hand's corner grip), from one that needs the turn (the spine felt sideways),
 a book wider than long (the camera's outline turned it the wrong way), a thin, light
-book that hangs too flat to stand up unless the hands roll it up, and a book under 2 cm that
-the left hand grips while it hangs (standing on its thin edge it fell over about its end).
+book that hangs too flat to stand up unless the hands roll it up, a book under 2 cm that
+the left hand grips while it hangs (standing on its thin edge it fell over about its end),
+a light narrow one that a fixed squeeze held flat, and narrow thick ones that landed too
+flat to be stood up (set down slowly, then lifted about the edge they stand on).
 
 Success is the force-measured reward (tasks.vocabulary.held_reward with the task's
 thresholds); the book's true height is the experimenter's ground truth (tests only).
@@ -43,7 +45,8 @@ def test_handover_feels_the_edges_and_turns_a_book_whose_spine_faces_sideways():
     phases = s.program().phases
     names = [p.name for p in phases]
     measured = [i for i, p in enumerate(phases) if p.measure]
-    assert [names[i] for i in measured] == ["probe_rest", "hang"]  # after both tips landed
+    # after both tips landed; 3 cm into the lift; hanging
+    assert [names[i] for i in measured] == ["probe_rest", "weigh", "hang"]
     assert names.index("probe_land_left") < names.index("probe_land_right") < measured[0]
     for n in ("probe_land_left", "probe_land_right"):  # each tip stops on contact
         g = phases[names.index(n)].guard
@@ -79,7 +82,9 @@ def test_thin_books_are_gripped_in_the_air_thick_ones_stood_up_first():
     assert air and {when[n] for n in air} == {"thinner:0.025"}
     assert {when[n] for n in stand} == {"thicker:0.025"}  # the same threshold: one path runs
     # the corner grip closes before the set-down on the thin path, after it on the thick one
-    assert names.index("air_grip") < names.index("set_down") < names.index("left_grip")
+    assert names.index("air_grip") < names.index("set_down_thin") < names.index("set_down")
+    assert names.index("set_down") < names.index("left_grip")
+    assert when["set_down_thin"] == "thinner:0.025"
     grip = {p.name: p for p in program}["air_grip"].arms["left"]
     assert grip.hand_deg[0] > 0  # the knuckle turned: finger 3 opposite the thumb, no twist
     by_name = {p.name: p for p in program}
@@ -89,6 +94,55 @@ def test_thin_books_are_gripped_in_the_air_thick_ones_stood_up_first():
         assert left.wrench[4] == -12 and left.wrench_per_load[4] == -1
     right = by_name["air_yaw"].arms["right"]  # the right tip pushes back as hard
     assert right.wrench[4] == 12 and right.wrench_per_load[4] == 1
+
+
+def test_the_squeeze_follows_the_weight_the_hands_feel_from_the_first_centimetres_of_lift():
+    phases = get_skill("handover_grasp").program().phases
+    names = [p.name for p in phases]
+    weigh = names.index("weigh")  # (rotate_90's phases, included before, have a lift too)
+    assert names[weigh - 2:weigh + 4] == ["squeeze", "lift_weigh", "weigh", "lift", "hang",
+                                         "tip_up"]
+    # the share of the weight the last measure felt: at least 60 % at "weigh", all at "hang"
+    for i, felt in ((weigh + 1, 0.6), (weigh + 3, 1.0)):  # base + per newton, mirrored
+        left, right = (phases[i].arms[a] for a in ("left", "right"))
+        assert left.wrench[4] == -right.wrench[4] and 0 < right.wrench[4] < 14
+        assert left.wrench_per_load[4] == -right.wrench_per_load[4] > -5
+        assert right.wrench_per_load[4] > 0
+        # the heaviest book of the ranges (1.2 kg) still gets at least the former 14 N
+        assert right.wrench[4] + right.wrench_per_load[4] * felt * 1.2 * 9.81 >= 14
+
+
+def test_thick_books_are_set_down_slowly_and_lifted_about_their_bottom_edge():
+    by_name = {p.name: p for p in get_skill("handover_grasp").program().phases}
+    near, slow = by_name["set_down_near"], by_name["set_down"]
+    assert near.when == slow.when == "thicker:0.025"
+    for arm in ("left", "right"):  # fast to just above where a vertical book would touch
+        assert near.arms[arm].per_depth[2] > 0 and near.arms[arm].frame == "start_object"
+        assert abs(slow.arms[arm].xyz[2]) / slow.duration <= 0.025  # then at 2.5 cm/s at most
+    for p in (near, slow):
+        assert p.guard.signal == "force" and p.guard.axis == 2 and p.guard.arm == "left"
+    lift = by_name["raise"]  # force-controlled up, a share of the weight the hands felt
+    assert lift.when == "thicker:0.025"
+    assert lift.guard.signal == "tilt" and lift.guard.above < by_name["stand_up"].guard.above
+    shares = [lift.arms[a].wrench_per_load[5] for a in ("left", "right")]
+    assert shares[0] == shares[1] and 0.5 < sum(shares) < 1.0  # not enough to lift it off
+    assert all(lift.arms[a].stiffness[5] == 0 for a in ("left", "right"))
+    for arm in ("left", "right"):  # then each arm's target is put where its hand got to
+        resync = by_name[f"raise_resync_{arm[0]}"]
+        assert resync.guard.arm == arm and resync.guard.above < -100
+    assert by_name["stand_up"].guard.above > 90  # past vertical: the restand takes it back
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed, index", [(2, 2), (2, 8)])
+def test_handover_stands_up_a_narrow_thick_book(seed, index):
+    """benchmarks/grasp.py --task handover_grasp --seed 2, books 2 (3.0 cm, 13.1 cm wide,
+    0.86 kg) and 8 (4.7 cm, 12.6 cm wide, 0.22 kg), state binding: the first landed at 63
+    deg, sagged to 42 and the stand-up pushed it along the table; the second swung between
+    35 and 68 deg from the tips, touched down at the flat end of a swing and lay flat."""
+    draw = benchmark_book(seed, index)
+    assert draw.params.thickness > 0.025 and draw.params.width < 0.135
+    assert_held(TASK, "binding", draw)
 
 
 @pytest.mark.slow
@@ -160,6 +214,16 @@ def test_handover_lifts_a_book_thinner_than_two_centimetres():
     draw = benchmark_book(0, 9)
     assert draw.params.thickness == pytest.approx(0.0145, abs=1e-3)
     assert_held(TASK, "binding", draw)
+
+
+@pytest.mark.slow
+def test_handover_lifts_a_light_narrow_book_that_the_fixed_squeeze_held_flat():
+    """A 1.7 cm, 0.32 kg, 12.7 cm wide, 28.4 cm long book (benchmarks/grasp.py --task
+    handover_grasp --seed 0, book 17; 0 of 4 states with the constant 14 N squeeze): it hung
+    at 15 deg, held by the friction of each tip's two contacts, and fell from the left hand."""
+    draw = benchmark_book(0, 17)
+    assert draw.params.mass < 0.35 and draw.params.width < 0.13
+    assert_held(TASK, "open", draw)
 
 
 @pytest.mark.slow
