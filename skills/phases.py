@@ -131,7 +131,10 @@ def phase_condition(when: str, size, felt: dict | None = None) -> bool:
 class Guard:
     """End a phase early when a measurement crosses a threshold: ``signal`` ``force``, an arm's
     wrist force along a world axis (N); ``tilt``, the camera's slant of the object's face from
-    level (deg; 0 lying, 90 standing on an edge; ``arm`` and ``axis`` unused)."""
+    level (deg; 0 lying, 90 standing on an edge; ``arm`` and ``axis`` unused). When a force
+    guard fires, the guarded arm's target becomes where that arm is; every other target stays
+    where its interpolation had got to, so a lagging arm still travels on by its tracking lag
+    (a phase of 0.1 s guarded on that arm at ``above: -1000`` re-syncs it)."""
 
     arm: str = "right"
     axis: int = 2

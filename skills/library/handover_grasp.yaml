@@ -107,15 +107,17 @@
 #     closes, stiff again: fingers on one cover, thumb on the other. The left hand opens and
 #     leaves; the right lifts 6 cm and holds (logged).
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
-# Measured (benchmarks/grasp.py --task handover_grasp --n 20, seeds 0 and 1; README, "Skill
-# hierarchies"): on the wider books seed 0 69/80 (binding 17, top 18, open 18, bottom 16),
-# seed 1 70/80 (19, 17, 18, 16); with the camera's outline deciding the turn, no squaring and
-# a constant air squeeze 59/80 and 66/80. Former ranges (--task handover_grasp_nominal
-# --seed 0): 80/80 (also before). Known failures: thin heavy books with little cover friction
-# (a 1.8 cm, 1.02 kg book at friction 0.35 slides out of the squeeze as it swings up), light
-# narrow thin books that hang flat (15 deg) and are lost while the left hand grips, turns
-# that stop 50 deg short (the twirl's tip rides up the spine onto the cover), the 1.3 cm book
-# at bottom.
+# Measured (benchmarks/grasp.py --task handover_grasp --n 20, seeds 0, 1 and 2; README, "Skill
+# hierarchies"): on the wider books 72/80 (binding 19, top 18, open 19, bottom 16), 70/80
+# (19, 15, 19, 17) and 74/80 (20, 17, 19, 18); over the 60 books per state 97/83/95/85 %.
+# Before the weight-following squeeze and the slow set-down with the lift about the bottom
+# edge: 69, 70 and 69 of 80; with the camera's outline deciding the turn, no squaring and a
+# constant air squeeze 59/80 and 66/80 (seeds 0, 1). Known failures: the hands in each other's
+# way over the top of a short or square standing book (the right palm meets the left arm's
+# wrist) and three 21.7 cm wide books that jam the right hand at top; thin wide heavy books
+# (a 1.8 cm, 1.02 kg book at cover friction 0.35 slides out of the tips as it swings up);
+# narrow thin books of about 1 kg; the 1.3 cm book at top and bottom; 4.9 cm heavy wide books
+# that lean past the restand at bottom.
 name: handover_grasp
 kind: complex
 description: (feel the edges; turn a book whose spine faces sideways first) squeeze near the far edge, lift so it hangs, roll it up between the tips, stand it on its near edge, the left hand grips a corner, the right pinches the top
