@@ -65,13 +65,19 @@
 #     on phase hang) and squeeze from now on with 12 N + 1 N per newton of it (14 N before:
 #     books of 0.8-1.1 kg slid out of the tips while the left hand gripped; 2 x 14 N x the
 #     covers' friction 0.35-0.6 is 10-17 N against their 8-11 N of weight; "wrench_per_load").
-#     The left hand turns 50 deg about its fingertip, still squeezing, swings its thumb and finger 3 down and closes them in 2 s (in 1 s the
-#     closing fingers swung the hanging book past vertical and out of the grip) with the
-#     knuckle at 15 deg, which puts finger 3 opposite the thumb: at 0 deg they press 1.6 cm
-#     apart along the book, and that couple twisted the standing book about the vertical once
-#     the right tip had gone.
-#  2. set down + stand up (books from 2.5 cm; a thin book, already gripped, is lowered as
-#     before: 9 cm/s until the left wrist no longer carries it). Lower quickly to about 3 cm
+#     The left hand turns 50 deg about its fingertip, still squeezing, swings its thumb and
+#     finger 3 down and closes them in 2 s (in 1 s the closing fingers swung the hanging book
+#     past vertical and out of the grip) with the knuckle at 15 deg, which puts finger 3
+#     opposite the thumb: at 0 deg they press 1.6 cm apart along the book, and that couple
+#     twisted the standing book about the vertical once the right tip had gone. In the air
+#     the fingers close only to 10 deg: closed to 25 deg, the grip turned 0.9-1 kg books in
+#     their own plane and their end faces slid off the tips (traced on a 1.6 cm, 0.87 kg,
+#     18.5 cm wide book, lost in three states; two 12.5 cm wide ones in three trials). They
+#     close to 25 deg once the book stands on the table ("air_tighten"), for the hand-off.
+#  2. set down + stand up (books from 2.5 cm; a thin book, already gripped, is lowered at 9
+#     cm/s until the right wrist no longer carries it: the softly gripping left hand carries
+#     too little for that guard; then the left arm's target is re-synced, or its tracking lag
+#     pressed the book into the table, 22 N, and a light one sagged to 63 deg). Lower quickly to about 3 cm
 #     above where the edge of a vertically hanging book would touch (0.28 m less the outline's
 #     depth: per_depth), then at 2 cm/s until the left wrist no longer carries it (guard). A
 #     narrow thick book hangs from the tips like a pendulum, the tips near its bottom cover and
@@ -101,9 +107,11 @@
 #  4. pinch from above: the right hand opens wide (fingers -30 deg), goes up and over the
 #     standing book where the camera sees it now (re-read: its heading too, for a thin book
 #     can turn by up to 30 deg about the vertical while the left hand grips), over its
-#     mid-plane and 5 cm in from its end, so that finger 3 is on the book (placed from its own
-#     squeezing fingertip, the hand had finger 3 past the end and pinched with finger 1 against
-#     the thumb, which do not oppose each other), comes straight down 22.6 cm (force guard) and
+#     mid-plane and 3.5 cm in from its end, so that finger 3 is on the book (placed from its
+#     own squeezing fingertip, the hand had finger 3 past the end and pinched with finger 1
+#     against the thumb, which do not oppose each other; 5 cm in, its palm met the left arm's
+#     wrist over a 19 cm long book, whose other corner the left hand grips, and the descent's
+#     force guard fired above the book), comes straight down 22.6 cm (force guard) and
 #     closes, stiff again: fingers on one cover, thumb on the other. The left hand opens and
 #     leaves; the right lifts 6 cm and holds (logged).
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
@@ -298,7 +306,7 @@ phases:
   duration: 2.0
   when: thinner:0.025
   arms:
-    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -12, 0], wrench_per_load: [0, 0, 0, 0, -1, 0], hand_deg: [15, 0, 0, 25, 10, 25, 10]}
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -12, 0], wrench_per_load: [0, 0, 0, 0, -1, 0], hand_deg: [15, 0, 0, 10, 10, 10, 10]}
     right: {hold: true}
 - name: air_resync
   duration: 0.1
@@ -314,7 +322,21 @@ phases:
   arms:
     left: {frame: start, xyz: [0, 0, -0.27], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
     right: {frame: start, xyz: [0, 0, -0.27], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
-  guard: {arm: left, axis: 2, above: -0.4}
+  guard: {arm: right, axis: 2, above: -0.4}
+- name: set_down_resync_l
+  duration: 0.1
+  when: thinner:0.025
+  arms:
+    left: {hold: true}
+    right: {hold: true}
+  guard: {arm: left, axis: 2, above: -1000}
+- name: air_tighten
+  # standing on the table: the left hand's fingers close to 25 deg for the hand-off
+  duration: 1.0
+  when: thinner:0.025
+  arms:
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0], hand_deg: [15, 0, 0, 25, 10, 25, 10]}
+    right: {hold: true}
 - name: set_down_near
   duration: 2.0
   when: thicker:0.025
@@ -448,7 +470,7 @@ phases:
 - name: over_top
   duration: 1.0
   arms:
-    right: {frame: object, xyz: [-0.056, 0.05, 0.115], anchor: [0, -1, 0], per_thickness: [0.5, 0, 0], per_depth: [0, 0, 0.5]}
+    right: {frame: object, xyz: [-0.056, 0.035, 0.115], anchor: [0, -1, 0], per_thickness: [0.5, 0, 0], per_depth: [0, 0, 0.5]}
   reobserve: true
 - name: pre_down
   duration: 0.3

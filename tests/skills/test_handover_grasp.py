@@ -85,9 +85,25 @@ def test_thin_books_are_gripped_in_the_air_thick_ones_stood_up_first():
     assert names.index("air_grip") < names.index("set_down_thin") < names.index("set_down")
     assert names.index("set_down") < names.index("left_grip")
     assert when["set_down_thin"] == "thinner:0.025"
-    grip = {p.name: p for p in program}["air_grip"].arms["left"]
-    assert grip.hand_deg[0] > 0  # the knuckle turned: finger 3 opposite the thumb, no twist
     by_name = {p.name: p for p in program}
+    grip = by_name["air_grip"].arms["left"]
+    assert grip.hand_deg[0] > 0  # the knuckle turned: finger 3 opposite the thumb, no twist
+    # in the air thumb and finger 3 close softly (a firm grip turned heavy books in their
+    # plane, out of the tips); they close firmly once the book stands on the table
+    tight = by_name["air_tighten"].arms["left"]
+    assert when["air_tighten"] == "thinner:0.025"
+    settle = names.index("settle", names.index("set_down_thin"))  # (rotate_90 has one too)
+    assert names.index("set_down_thin") < names.index("air_tighten") < settle
+    soft, firm = (max(g.hand_deg[3], g.hand_deg[5]) for g in (grip, tight))
+    assert soft <= 15 and firm >= 25
+    assert tight.hand_deg[0] == grip.hand_deg[0]
+    # the set-down ends when the right wrist stops carrying (the soft left grip carries too
+    # little), then the left arm's target is put where its hand is (no push from its lag)
+    assert by_name["set_down_thin"].guard.arm == "right"
+    resync = by_name["set_down_resync_l"]
+    assert resync.guard.arm == "left" and resync.guard.above < -100
+    order = [names.index(n) for n in ("set_down_thin", "set_down_resync_l", "air_tighten")]
+    assert order == sorted(order)
     assert by_name["hang"].measure  # the hands feel the hanging book's weight
     for n in ("air_yaw", "air_fingers_down", "air_grip"):  # the squeeze holds it meanwhile,
         left = by_name[n].arms["left"]  # harder the heavier the book
@@ -207,6 +223,16 @@ def test_handover_lifts_a_heavy_thin_book_after_the_turn():
     draw = benchmark_book(1, 4)
     assert draw.params.thickness < 0.02 and draw.params.mass > 1.0
     assert_held(TASK, "bottom", draw)
+
+
+@pytest.mark.slow
+def test_handover_lifts_a_heavy_thin_wide_book_gripped_softly_in_the_air():
+    """A 1.6 cm, 0.87 kg, 18.5 x 25.3 cm book in state top (benchmarks/grasp.py --task
+    handover_grasp --seed 1, book 19): the left hand's firm grip in the air turned it in its
+    own plane and its end faces slid off the tips (lost at binding, top and bottom)."""
+    draw = benchmark_book(1, 19)
+    assert draw.params.thickness < 0.02 and draw.params.mass > 0.85
+    assert_held(TASK, "top", draw)
 
 
 @pytest.mark.slow
