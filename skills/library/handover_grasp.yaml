@@ -116,16 +116,17 @@
 #     leaves; the right lifts 6 cm and holds (logged).
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
 # Measured (benchmarks/grasp.py --task handover_grasp --n 20, seeds 0, 1 and 2; README, "Skill
-# hierarchies"): on the wider books 72/80 (binding 19, top 18, open 19, bottom 16), 70/80
-# (19, 15, 19, 17) and 74/80 (20, 17, 19, 18); over the 60 books per state 97/83/95/85 %.
-# Before the weight-following squeeze and the slow set-down with the lift about the bottom
-# edge: 69, 70 and 69 of 80; with the camera's outline deciding the turn, no squaring and a
-# constant air squeeze 59/80 and 66/80 (seeds 0, 1). Known failures: the hands in each other's
-# way over the top of a short or square standing book (the right palm meets the left arm's
-# wrist) and three 21.7 cm wide books that jam the right hand at top; thin wide heavy books
-# (a 1.8 cm, 1.02 kg book at cover friction 0.35 slides out of the tips as it swings up);
-# narrow thin books of about 1 kg; the 1.3 cm book at top and bottom; 4.9 cm heavy wide books
-# that lean past the restand at bottom.
+# hierarchies"): on the wider books 72/80 (binding 19, top 18, open 19, bottom 16), 76/80
+# (20, 19, 20, 17) and 76/80 (20, 18, 20, 18); over the 60 books per state 98/92/98/85 %.
+# Before the soft grip in the air and the pinch 3.5 cm in: 72, 70 and 74 of 80; before the
+# weight-following squeeze and the slow set-down with the lift about the bottom edge: 69, 70
+# and 69; with the camera's outline deciding the turn, no squaring and a constant air
+# squeeze 59/80 and 66/80 (seeds 0, 1). Known failures: three 21.6-21.7 cm wide books jam
+# the hands at top (the right palm meets the left arm's wrist while the left hand grips);
+# thin wide books (a 1.8 cm, 1.02 kg book at cover friction 0.35 slides out of the tips as
+# it swings up; three 18.5-21.7 cm wide ones at bottom); the 1.3 cm book at top and bottom;
+# 4.9 cm heavy wide books that the left grip tilts past the restand at bottom; a 22 cm square
+# 1 kg book that the twirl turns only 38 deg at bottom.
 name: handover_grasp
 kind: complex
 description: (feel the edges; turn a book whose spine faces sideways first) squeeze near the far edge, lift so it hangs, roll it up between the tips, stand it on its near edge, the left hand grips a corner, the right pinches the top
