@@ -218,8 +218,8 @@ def test_handover_lifts_a_heavy_thin_book_after_the_turn():
     """A 1.9 cm, 1.07 kg book in state bottom (benchmarks/grasp.py --task handover_grasp --seed
     1, book 4): it slid out of a 14 N squeeze while the left hand gripped it in the air; the
     squeeze now grows with the weight the hands felt while it hung (12 N + 1 N per N). (In
-    state top, also turned, the right palm now meets the left arm's wrist over the top of
-    this 19 cm long book: a failure the README lists.)"""
+    state top, also turned, the right palm met the left arm's wrist over the top of this 19
+    cm long book until the pinch moved from 5 to 3.5 cm in from the book's end.)"""
     draw = benchmark_book(1, 4)
     assert draw.params.thickness < 0.02 and draw.params.mass > 1.0
     assert_held(TASK, "bottom", draw)
