@@ -85,7 +85,8 @@ class DriverMemory:
     extent along the ``object`` frame's axes), ``windows``
     ([[t_start, t_end or None]] of the logged phases), ``events`` ([(name, t)]), ``done``,
     ``felt`` ({arm: TCP z} when the last ``measure`` phase ended; None before), ``load``
-    (the load the hands carried then, N; None before).
+    (the load the hands carried then, N; None before), ``turn`` (the change of the camera's
+    yaw between its last two reads, modulo 90° in [−45°, 45°), deg; None before the second).
 
     Drake copies abstract state on every update (``Value.Clone``/``SetFrom`` use deepcopy);
     ``__deepcopy__`` copies exactly the mutable parts (arrays, lists, dicts) and shares the
@@ -95,7 +96,7 @@ class DriverMemory:
 
     __slots__ = ("program", "phase", "t0", "cmd", "pose_from", "pose_to", "hand_from",
                  "hand_to", "object", "object_size", "item", "windows", "events", "done",
-                 "felt", "load")
+                 "felt", "load", "turn")
     _ALIASES = {"from": "pose_from", "to": "pose_to"}
 
     def __init__(self, cmd: dict[str, ArmCommand]):
@@ -111,6 +112,7 @@ class DriverMemory:
         self.done = True
         self.felt: dict[str, float] | None = None
         self.load: float | None = None
+        self.turn: float | None = None
 
     def __deepcopy__(self, memo) -> "DriverMemory":
         m = DriverMemory.__new__(DriverMemory)
@@ -124,7 +126,7 @@ class DriverMemory:
         m.windows = [list(w) for w in self.windows]
         m.events = list(self.events)  # (str, float) tuples
         m.felt = None if self.felt is None else dict(self.felt)
-        m.load = self.load
+        m.load, m.turn = self.load, self.turn
         return m
 
     def __getitem__(self, key: str):
@@ -193,7 +195,7 @@ class SkillDriver(LeafSystem):
         m = copy.deepcopy(self.memory(context))
         m.program, m.phase, m.t0 = program, -1, context.get_time()
         m.object = m.item = None
-        m.windows, m.events, m.done, m.felt, m.load = [], [], False, None, None
+        m.windows, m.events, m.done, m.felt, m.load, m.turn = [], [], False, None, None, None
         context.get_mutable_abstract_state(self._state).set_value(m)
 
     # ---- update -------------------------------------------------------------------------
@@ -242,7 +244,10 @@ class SkillDriver(LeafSystem):
         return d
 
     def _observe(self, m: DriverMemory, context) -> None:
+        before = None if m.object is None else float(m.object[3])
         m.object = np.array(self._obj.Eval(context))
+        if before is not None:
+            m.turn = float(np.degrees(robot_aligned_yaw(float(m.object[3]) - before)))
         m.item = np.array(self._item.Eval(context))
         m.object_size = outline_in_object_frame(self._size.Eval(context), m.object[3])
 
@@ -255,7 +260,7 @@ class SkillDriver(LeafSystem):
         phase: Phase = prog.phases[index]
         if phase.reobserve:
             self._observe(m, context)
-        if not phase_condition(phase.when, m.object_size, m.felt):
+        if not phase_condition(phase.when, m.object_size, m.felt, m.turn):
             m.events.append((f"skip:{phase.name}", t))
             self._enter(m, index + 1, t, context)
             return

@@ -16,8 +16,9 @@ on the camera's outline of the object (``anchor``: multiples of its half extents
 offset, so one program serves books of different sizes.
 A phase with ``when`` runs only if the outline meets that condition (``deeper``, ``wider``,
 ``thinner:<m>``, ``thicker:<m>``) or what the fingertips last felt does (``uneven:<m>``,
-``level:<m>``: the heights the two TCPs came to rest at in the last ``measure`` phase; see
-:func:`phase_condition`); otherwise the driver passes over it. Positions are metres, angles
+``level:<m>``: the heights the two TCPs came to rest at in the last ``measure`` phase) or
+what the camera saw the object turn between its last two reads does (``short_turn:<deg>``;
+see :func:`phase_condition`); otherwise the driver passes over it. Positions are metres, angles
 degrees. A phase with ``include`` stands for another skill's phases.
 """
 
@@ -77,12 +78,15 @@ class ArmTarget:
 GUARD_SIGNALS = ("force", "tilt")
 # Phase conditions (see ``Phase.when``): on the camera's outline (extents along the object
 # frame), these names, or "thinner:<m>" / "thicker:<m>" with a thickness in metres; on what the
-# fingertips felt, "uneven:<m>" / "level:<m>" with a height difference in metres.
+# fingertips felt, "uneven:<m>" / "level:<m>" with a height difference in metres; on the camera's
+# last two reads, "short_turn:<deg>" with an angle in degrees.
 WHEN_CONDITIONS = ("", "deeper", "wider")
 THICKNESS_CONDITIONS = ("thinner", "thicker")
 FELT_CONDITIONS = ("uneven", "level")
-_LIMITS = {**{k: (0.2, "thickness") for k in THICKNESS_CONDITIONS},
-           **{k: (0.05, "height difference") for k in FELT_CONDITIONS}}
+TURN_CONDITIONS = ("short_turn",)
+_LIMITS = {**{k: (0.2, "thickness", "m") for k in THICKNESS_CONDITIONS},
+           **{k: (0.05, "height difference", "m") for k in FELT_CONDITIONS},
+           **{k: (45.0, "angle", "deg") for k in TURN_CONDITIONS}}
 
 
 def condition_error(when: str) -> str:
@@ -91,26 +95,33 @@ def condition_error(when: str) -> str:
         return ""
     kind, sep, value = when.partition(":")
     if kind in _LIMITS and sep:
-        top, what = _LIMITS[kind]
+        top, what, unit = _LIMITS[kind]
         try:
-            metres = float(value)
+            number = float(value)
         except ValueError:
-            metres = float("nan")
-        if 0.0 < metres <= top:
+            number = float("nan")
+        if 0.0 < number < top or (unit == "m" and number == top):
             return ""
-        return f"condition '{when}': the {what} must be in (0, {top:g}] m"
+        bracket = "]" if unit == "m" else ")"
+        return f"condition '{when}': the {what} must be in (0, {top:g}{bracket} {unit}"
     return (f"unknown phase condition '{when}' (one of {list(WHEN_CONDITIONS[1:])}, "
-            f"'thinner:<m>', 'thicker:<m>', 'uneven:<m>' or 'level:<m>')")
+            f"'thinner:<m>', 'thicker:<m>', 'uneven:<m>', 'level:<m>' or 'short_turn:<deg>')")
 
 
-def phase_condition(when: str, size, felt: dict | None = None) -> bool:
+def phase_condition(when: str, size, felt: dict | None = None,
+                    turn: float | None = None) -> bool:
     """Whether a phase with condition ``when`` runs for an outline of extents ``size`` (object
     frame: x away from the robot, y along the robot-facing edge, z up): ``deeper``, the outline
     reaches further away from the robot than along its robot-facing edge; ``wider``, not;
     ``thinner:0.025``, its height (a lying book's thickness) is below 2.5 cm; ``thicker:0.025``,
     not. The outline is the one last observed (the skill's start or a later ``reobserve``).
     ``uneven:0.004``: the heights in ``felt`` ({arm: TCP z, m}, from the last ``measure``
-    phase) differ by more than 4 mm; ``level:0.004``: not (ValueError if nothing was felt)."""
+    phase) differ by more than 4 mm; ``level:0.004``: not (ValueError if nothing was felt).
+    ``short_turn:12``: ``turn`` (deg), the change of the camera's yaw between its last two
+    reads reduced modulo 90° to [−45°, 45°), is above 12°: a +90° turn between the two reads
+    left the book 12° to 45° counter-clockwise of where it started, i.e. it turned the book
+    only that far (a nearly full turn leaves it a few degrees either side; squaring a book
+    turned less than 45° takes it back). False before the camera was read twice."""
     error = condition_error(when)
     if error:
         raise ValueError(error)
@@ -119,6 +130,8 @@ def phase_condition(when: str, size, felt: dict | None = None) -> bool:
     if when in ("deeper", "wider"):
         return (float(size[0]) > float(size[1])) == (when == "deeper")
     kind, _, value = when.partition(":")
+    if kind in TURN_CONDITIONS:
+        return turn is not None and turn > float(value)
     if kind in FELT_CONDITIONS:
         if not felt:
             raise ValueError(f"condition '{when}' needs a 'measure' phase before it")

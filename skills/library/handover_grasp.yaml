@@ -27,9 +27,13 @@
 #     the left hand gripped. rotate_90's tips take the book's edges again and travel to where
 #     they would be on a book lying square (targets in the frame object_axes: the camera's
 #     centre, the robot's axes). Measured: 8.3 and 13.5 deg off turn into 0.7 and 5.9 deg; a
-#     few degrees off stay (the springs' lag). A turn that stopped more than 45 deg short is
-#     squared to the wrong axis (three trials of the two 80-trial samples; traced on a 2.4 cm,
-#     22 cm wide book: its right tip rode up the spine onto the cover during the twirl).
+#     few degrees off stay (the springs' lag). A turn that stopped more than 45 deg short
+#     would be squared to the wrong axis (traced on a 2.4 cm, 22 cm wide book: its right tip
+#     rode up the spine onto the cover during the twirl; on a 22 cm square 1 kg book the
+#     twirl turned 38 deg, on a 21 x 18.5 cm one 30 deg), so the camera's yaw after the turn
+#     is compared with its yaw before ("when: short_turn:12": the book ended 12-45 deg
+#     counter-clockwise of where it started, modulo 90 deg) and such a book is turned once
+#     more (rotate_90's phases again) before the squaring.
 #  1. squeeze + hang: the left hand's outer finger (1) and the right hand's finger 1 straight,
 #     the others bent back; the tips squeeze the book's left and right edges (object frame
 #     +-y, 14 N of force control, zero y stiffness, loaded across the finger so that its joints
@@ -201,6 +205,7 @@ phases:
     left: {frame: start, xyz: [0, 0, 0.08], stiffness: [60, 60, 60, 1500, 1500, 1500]}
     right: {frame: start, xyz: [0, 0, 0.08], stiffness: [60, 60, 60, 1500, 1500, 1500]}
 - {name: turn, include: rotate_90, when: 'uneven:0.001'}
+- {name: turn_again, include: rotate_90, when: 'short_turn:12'}
 # ---- 0b. after a turn: square the book to the robot's axes (the twirl may stop short) ----------
 - name: square_approach
   duration: 1.0

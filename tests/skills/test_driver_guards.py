@@ -159,3 +159,39 @@ def test_a_measure_phase_records_the_load_and_a_squeeze_can_grow_with_it():
     m = driver.memory(ctx)
     assert m.load == pytest.approx(8.0)
     np.testing.assert_allclose(m.cmd["left"].W, [0, 0, 0, 0, -20.0, 0])
+
+
+@pytest.mark.parametrize("yaw_after, runs", [
+    (30.0, True),    # a +90 deg turn that stopped 60 deg short: squaring would undo it
+    (85.0, False),   # 5 deg short of a full turn
+    (96.0, False),   # 6 deg past it
+    (60.0, False),   # 30 deg short: squaring completes it
+])
+def test_short_turn_compares_the_cameras_last_two_reads_modulo_90_deg(yaw_after, runs):
+    """The camera reads yaw 0 when the skill starts; the book is then seen at ``yaw_after``
+    when a phase re-reads it. Phases under ``short_turn:12`` run when the change, modulo
+    90 deg in [-45, 45), is above 12 deg, and all of them decide alike (no re-read between)."""
+    driver, sim, ctx = fixed_driver({"right": START})
+    hold = {"right": ArmTarget(hold=True)}
+    driver.start(ctx, Program([
+        Phase("wait", 0.2, hold),
+        Phase("again", 0.2, hold, reobserve=True, when="short_turn:12"),
+        Phase("again_2", 0.2, hold, when="short_turn:12")]))
+    sim.AdvanceTo(0.1)
+    assert driver.memory(ctx).turn is None  # one read so far
+    driver.GetInputPort("object_pose").FixValue(ctx, [0.58, 0, 0.75, np.deg2rad(yaw_after)])
+    sim.AdvanceTo(0.8)
+    m = driver.memory(ctx)
+    expected = (yaw_after + 45.0) % 90.0 - 45.0
+    assert m.turn == pytest.approx(expected)
+    names = [n for n, _ in m.events]
+    for phase in ("again", "again_2"):
+        assert (phase in names) is runs and (f"skip:{phase}" in names) is not runs
+
+
+def test_short_turn_needs_an_angle_below_45_deg_and_two_reads():
+    size = [0.2, 0.2, 0.03]
+    assert not phase_condition("short_turn:12", size, turn=None)
+    assert phase_condition("short_turn:12", size, turn=20.0)
+    with pytest.raises(ValueError, match=r"angle must be in \(0, 45\) deg"):
+        phase_condition("short_turn:45", size, turn=20.0)

@@ -57,10 +57,15 @@ def test_handover_feels_the_edges_and_turns_a_book_whose_spine_faces_sideways():
     assert [p.name for p in phases[first:first + len(turn)]] == [p.name for p in turn]
     assert {p.when for p in phases[first:first + len(turn)]} == {"uneven:0.001"}
     assert phases[first + len(turn)].reobserve  # the camera is re-read after a turn
+    # a turn that the camera saw stop more than 45 deg short is made once more
+    again = phases[first + len(turn):first + 2 * len(turn)]
+    assert [p.name for p in again] == [p.name for p in turn]
+    assert {p.when for p in again} == {"short_turn:12"}
+    assert names.index("square_approach") == first + 2 * len(turn)
     square = [p for p in phases if p.name.startswith("square_")]  # the twirl may stop short
     assert square and {p.when for p in square} == {"uneven:0.001"}
     assert {t.frame for t in phases[names.index("square_twirl")].arms.values()} == {"object_axes"}
-    assert names.index("square_lift") < names.index("approach", first + len(turn))
+    assert names.index("square_lift") < names.index("approach", first + 2 * len(turn))
     assert [p.name for p in phases if p.log] == ["lift_book", "hold"]
 
 
@@ -204,13 +209,17 @@ def test_the_fingertips_feel_the_spine_and_only_then_the_book_is_turned(state, t
 
 
 @pytest.mark.slow
-def test_handover_lifts_a_nearly_square_book_whose_spine_faces_sideways():
-    """Book 13 of the seed-0 sample (3.1 cm, 21.9 x 21.8 cm, 1.0 kg) in state top: the
-    camera's outline (turn when the book reaches further away than across) did not turn it,
-    the squeeze met the spine and the book slid out of it as it swung up (0 of 4 states)."""
+@pytest.mark.parametrize("state", ["top", "bottom"])
+def test_handover_lifts_a_nearly_square_book_whose_spine_faces_sideways(state):
+    """Book 13 of the seed-0 sample (3.1 cm, 21.9 x 21.8 cm, 1.0 kg). top: the camera's
+    outline (turn when the book reaches further away than across) did not turn it, the
+    squeeze met the spine and the book slid out of it as it swung up (0 of 4 states).
+    bottom: the twirl turned it only 38 deg (a tip rode onto the top board above the spine),
+    squaring took it back and the squeeze met the spine; the camera now sees the short turn
+    and it is turned again."""
     draw = benchmark_book(0, 13)
     assert abs(draw.params.width - draw.params.length) < 0.002
-    assert_held(TASK, "top", draw)
+    assert_held(TASK, state, draw)
 
 
 @pytest.mark.slow
