@@ -169,8 +169,9 @@ class Phase:
     # Re-read the camera when this phase starts: the "object" frame of this and later phases
     # is the object's pose now (e.g. the first phase of a repeated push, after the object moved).
     reobserve: bool = False
-    # Run only if the camera's outline (or what the tips felt) meets this condition (see
-    # phase_condition; checked when the phase starts, after any reobserve); "" always runs.
+    # Run only if the camera's outline (or what the tips felt, or the turn the camera saw
+    # between its last two reads) meets this condition (see phase_condition; checked when the
+    # phase starts, after any reobserve); "" always runs.
     when: str = ""
     # When the phase ends, remember each arm's TCP height (measured, not commanded), which the
     # conditions uneven/level compare (e.g. where two fingertips came to rest on a book), and

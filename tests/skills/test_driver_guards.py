@@ -1,6 +1,7 @@
 """SkillDriver guards and phase conditions on their own (fixed inputs, no plant): force and
-camera-tilt signals, phases that run only for a deeper or a wider outline or for what the
-fingertips felt (the heights a measure phase recorded)."""
+camera-tilt signals, phases that run only for a deeper or a wider outline, for what the
+fingertips felt (the heights a measure phase recorded) or for a turn the camera saw stop
+short (its last two reads)."""
 
 import numpy as np
 import pytest
