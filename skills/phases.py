@@ -84,9 +84,11 @@ WHEN_CONDITIONS = ("", "deeper", "wider")
 THICKNESS_CONDITIONS = ("thinner", "thicker")
 FELT_CONDITIONS = ("uneven", "level")
 TURN_CONDITIONS = ("short_turn",)
-_LIMITS = {**{k: (0.2, "thickness", "m") for k in THICKNESS_CONDITIONS},
-           **{k: (0.05, "height difference", "m") for k in FELT_CONDITIONS},
-           **{k: (45.0, "angle", "deg") for k in TURN_CONDITIONS}}
+# (upper limit, whether it is allowed, what the number is, its unit); the lower limit is 0,
+# excluded. A turn never exceeds 45 deg modulo 90 deg, so short_turn:45 could never hold.
+_LIMITS = {**{k: (0.2, True, "thickness", "m") for k in THICKNESS_CONDITIONS},
+           **{k: (0.05, True, "height difference", "m") for k in FELT_CONDITIONS},
+           **{k: (45.0, False, "angle", "deg") for k in TURN_CONDITIONS}}
 
 
 def condition_error(when: str) -> str:
@@ -95,15 +97,15 @@ def condition_error(when: str) -> str:
         return ""
     kind, sep, value = when.partition(":")
     if kind in _LIMITS and sep:
-        top, what, unit = _LIMITS[kind]
+        top, closed, what, unit = _LIMITS[kind]
         try:
             number = float(value)
         except ValueError:
             number = float("nan")
-        if 0.0 < number < top or (unit == "m" and number == top):
+        if 0.0 < number < top or (closed and number == top):
             return ""
-        bracket = "]" if unit == "m" else ")"
-        return f"condition '{when}': the {what} must be in (0, {top:g}{bracket} {unit}"
+        return (f"condition '{when}': the {what} must be in (0, {top:g}{']' if closed else ')'}"
+                f" {unit}")
     return (f"unknown phase condition '{when}' (one of {list(WHEN_CONDITIONS[1:])}, "
             f"'thinner:<m>', 'thicker:<m>', 'uneven:<m>', 'level:<m>' or 'short_turn:<deg>')")
 
