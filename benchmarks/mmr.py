@@ -85,7 +85,9 @@ MODELS = {
             # lose 1.4-1.7 points at the best grid point on average over the 12 problems.
             # Also no better there (gap -2.3 -> -2.3..-4.0, 3x4 CV): output codes centred by
             # the uniform mean or by 0-0.8 x the frequencies, C by inverse class frequency,
-            # squared hinge, Laplace / Cauchy kernels, grids over lift, normalize or kernel.
+            # squared hinge, Laplace / Cauchy kernels, grids over lift, normalize or kernel,
+            # one-vs-one MMR (-2.5 nested, 12 folds, although +0.8 over SVC at the best grid
+            # point), per-class score offsets fitted on the training scores.
             {"C": [0.1, 0.3, 1, 3, 10],
              "sigma": [0.1, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.6, 0.7, 1.0, 1.5,
                        2.5]}),
