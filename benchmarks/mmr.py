@@ -87,7 +87,8 @@ MODELS = {
             # the uniform mean or by 0-0.8 x the frequencies, C by inverse class frequency,
             # squared hinge, Laplace / Cauchy kernels, grids over lift, normalize or kernel,
             # one-vs-one MMR (-2.5 nested, 12 folds, although +0.8 over SVC at the best grid
-            # point), per-class score offsets fitted on the training scores.
+            # point), per-class score offsets fitted on the training scores, a multi-scale
+            # Gaussian (the mean over sigma / sqrt 2, sigma, sigma sqrt 2: -2.8 nested).
             {"C": [0.1, 0.3, 1, 3, 10],
              "sigma": [0.1, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.6, 0.7, 1.0, 1.5,
                        2.5]}),
