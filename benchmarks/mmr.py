@@ -10,9 +10,12 @@ Protocol (the same for both models): every problem is split by a stratified, shu
 (``RepeatedStratifiedKFold``, seeded by the problem's seed), so that each sample is a test
 sample exactly once per repeat and each outer training split holds 75 % of the data. On every outer
 training split both models (each behind a StandardScaler) get a grid search over C and the
-kernel width with the *same* 3-fold stratified inner folds (grids of 48 and 45 points, kept
-in the JSON config); the tuned pipeline is refitted on the whole outer training split and
-scored on its test fold.
+kernel width with the *same* stratified inner folds (5 by default, scikit-learn's
+``GridSearchCV`` default; grids of 65 and 45 points, kept in the JSON config); the tuned
+pipeline is refitted on the whole outer training split and scored on its test fold. (Before
+2026-12-16 the inner CV had 3 folds: on 150 training samples of 10 classes its 100-sample
+inner training sets made the pick of the sharply peaked MMR worse than SVC's, see
+``--inner-splits``.)
 
 Accuracy gap of a problem: the mean over the outer folds (repeats x folds) of
 (MMR accuracy - SVC accuracy) on the same test fold (paired), with two standard errors:
@@ -114,13 +117,14 @@ def datasets(only: list[str] | None = None):
                     yield name, X, y, seed
 
 
-def tune(model: str, Xtr, ytr, seed: int, jobs: int = 1):
+def tune(model: str, Xtr, ytr, seed: int, jobs: int = 1, inner_splits: int = 5):
     """Grid search of one model; returns (search, seconds, MMR convergence warnings)."""
     make, grid = MODELS[model]
     pipe = make_pipeline(StandardScaler(), make())
     step = pipe.steps[-1][0]
     search = GridSearchCV(pipe, {f"{step}__{k}": v for k, v in grid.items()},
-                          cv=StratifiedKFold(3, shuffle=True, random_state=seed), n_jobs=jobs)
+                          cv=StratifiedKFold(inner_splits, shuffle=True, random_state=seed),
+                          n_jobs=jobs)
     t0 = time.perf_counter()
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", ConvergenceWarning)
@@ -154,11 +158,12 @@ def time_models(best: dict, Xtr, ytr, Xte, repeats: int) -> tuple[dict, int]:
     return times, n_warn
 
 
-def bench_fold(Xtr, ytr, Xte, yte, seed: int, repeats: int, jobs: int = 1) -> dict:
+def bench_fold(Xtr, ytr, Xte, yte, seed: int, repeats: int, jobs: int = 1,
+               inner_splits: int = 5) -> dict:
     """Both models tuned on one outer training split, scored on its test fold, timed."""
     fold, best = {}, {}
     for model in MODELS:
-        search, tune_s, n_warn = tune(model, Xtr, ytr, seed, jobs)
+        search, tune_s, n_warn = tune(model, Xtr, ytr, seed, jobs, inner_splits)
         best[model] = search.best_estimator_
         fold[model] = {"best_params": {k.split("__", 1)[1]: v
                                        for k, v in search.best_params_.items()},
@@ -178,11 +183,11 @@ def bench_fold(Xtr, ytr, Xte, yte, seed: int, repeats: int, jobs: int = 1) -> di
 
 
 def bench(name: str, X, y, seed: int, repeats: int, n_splits: int, cv_repeats: int = 3,
-          jobs: int = 1) -> dict:
+          jobs: int = 1, inner_splits: int = 5) -> dict:
     """One problem over the seeded, repeated outer folds (see the module docstring)."""
     outer = RepeatedStratifiedKFold(n_splits=n_splits, n_repeats=cv_repeats,
                                     random_state=seed)
-    folds = [bench_fold(X[tr], y[tr], X[te], y[te], seed, repeats, jobs)
+    folds = [bench_fold(X[tr], y[tr], X[te], y[te], seed, repeats, jobs, inner_splits)
              for tr, te in outer.split(X, y)]
     row = {"data": name, "n_samples": len(y), "n_train": int(round(len(y) * (1 - 1 / n_splits))),
            "n_test_per_fold": int(round(len(y) / n_splits)), "n_features": X.shape[1],
@@ -283,6 +288,9 @@ def main(argv: list[str] | None = None) -> dict:
     ap.add_argument("--splits", type=int, default=4, help="outer stratified folds")
     ap.add_argument("--cv-repeats", type=int, default=3,
                     help="repeats of the outer cross-validation (different shuffles)")
+    ap.add_argument("--inner-splits", type=int, default=5,
+                    help="stratified folds of the grid search's inner CV (the same for "
+                         "both models; 3 before 2026-12-16)")
     ap.add_argument("--jobs", type=int, default=1,
                     help="parallel grid-search fits (timed fits always run alone; "
                          "ConvergenceWarnings raised in worker processes are not counted)")
@@ -299,8 +307,9 @@ def main(argv: list[str] | None = None) -> dict:
                           f"n_repeats={args.cv_repeats}, random_state=problem seed), "
                           "paired: both models on the same folds (before 2026-12-15: "
                           "StratifiedKFold(4), one repeat)",
-              "inner_cv": "StratifiedKFold(3, shuffle=True, random_state=problem seed), "
-                          "the same folds for both models",
+              "inner_cv": f"StratifiedKFold({args.inner_splits}, shuffle=True, "
+                          "random_state=problem seed), the same folds for both models "
+                          "(before 2026-12-16: 3 folds)",
               "accuracy_gap": "mean over the outer folds (repeats x folds) of MMR - SVC "
                               "test accuracy on the same fold; se = std(ddof=1) / "
                               "sqrt(repeats x folds); se_nb = std(ddof=1) * sqrt(1 / "
@@ -319,7 +328,7 @@ def main(argv: list[str] | None = None) -> dict:
     with threadpool_limits(1):
         for name, X, y, seed in datasets(args.only):
             rows.append(bench(name, X, y, seed, args.repeats, args.splits,
-                              args.cv_repeats, args.jobs))
+                              args.cv_repeats, args.jobs, args.inner_splits))
             print_row(rows[-1])
             # written after every problem, so that an interrupted run leaves its rows
             doc = {"config": config, "summary": summarise(rows), "rows": rows}
