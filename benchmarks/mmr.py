@@ -13,9 +13,8 @@ training split both models (each behind a StandardScaler) get a grid search over
 kernel width with the *same* stratified inner folds (5 by default, scikit-learn's
 ``GridSearchCV`` default; grids of 65 and 45 points, kept in the JSON config); the tuned
 pipeline is refitted on the whole outer training split and scored on its test fold. (Before
-2026-12-16 the inner CV had 3 folds: on 150 training samples of 10 classes its 100-sample
-inner training sets made the pick of the sharply peaked MMR worse than SVC's, see
-``--inner-splits``.)
+2026-12-16 the inner CV had 3 folds; that run is kept as results/mmr_inner3.json, and
+``--inner-splits`` sets it.)
 
 Accuracy gap of a problem: the mean over the outer folds (repeats x folds) of
 (MMR accuracy - SVC accuracy) on the same test fold (paired), with two standard errors:
@@ -35,7 +34,7 @@ MMR ConvergenceWarnings are counted (grid search and timed fits), not hidden.
 
 Prints a table and writes benchmarks/results/mmr.json.
 
-    .venv/bin/python benchmarks/mmr.py                  # everything (about an hour here)
+    .venv/bin/python benchmarks/mmr.py                  # everything (about 75 min here)
     .venv/bin/python benchmarks/mmr.py --only iris syn_500_5_0 --repeats 3
 """
 
@@ -75,23 +74,23 @@ SYNTHETIC_ARGS = {"n_features": 20, "n_informative": 10, "n_redundant": 5,
                   "n_clusters_per_class": 2}
 MODELS = {
     "MMR": (lambda: MMRClassifier(kernel="gaussian"),
-            # C = 30 was never chosen (160 outer folds of the 4-fold run) and C >= 3 rarely
-            # differs from 3 (alpha stays below C); the accuracy peaks sharply in sigma
-            # between 0.3 and 0.5 (0.4 best on the problems MMR trailed on), so sigma is
-            # resolved finely there. For syn_200_10_1 (the one problem outside 2 points)
-            # these were tried and not adopted (nested CV on syn_200_10 seeds 0-11, accuracy
-            # at the best grid point on 12 syn_200 / syn_500 problems): C = 0.03 (the same
-            # predictions as 0.1, where every alpha is already at its bound), lift 0.25-2,
-            # "scale", "sphere", a constant added to the input kernel, sigma in descending
-            # order (ties to the widest kernel). At its best grid point MMR trails SVC's by
-            # 1.7 points there with the defaults; only "scale" and lift 2 close that, and they
-            # lose 1.4-1.7 points at the best grid point on average over the 12 problems.
-            # Also no better there (gap -2.3 -> -2.3..-4.0, 3x4 CV): output codes centred by
-            # the uniform mean or by 0-0.8 x the frequencies, C by inverse class frequency,
-            # squared hinge, Laplace / Cauchy kernels, grids over lift, normalize or kernel,
-            # one-vs-one MMR (-2.5 nested, 12 folds, although +0.8 over SVC at the best grid
-            # point), per-class score offsets fitted on the training scores, a multi-scale
-            # Gaussian (the mean over sigma / sqrt 2, sigma, sigma sqrt 2: -2.8 nested).
+            # C = 30 was never chosen (160 outer folds of the 4-fold run) and C >= 3 rarely differs
+            # from 3 (alpha stays below C); the accuracy peaks sharply in sigma between 0.3 and 0.5
+            # (0.4 best on the problems MMR trailed on), so sigma is resolved finely there. For
+            # syn_200_10_1 (the one problem outside 2 points with the 3-fold inner CV used until
+            # 2026-12-16, -2.3) these were tried and not adopted (nested CV on syn_200_10 seeds
+            # 0-11, accuracy at the best grid point on 12 syn_200 / syn_500 problems): C = 0.03 (the
+            # same predictions as 0.1, where every alpha is already at its bound), lift 0.25-2,
+            # "scale", "sphere", a constant added to the input kernel, sigma in descending order
+            # (ties to the widest kernel). At its best grid point MMR trails SVC's by 1.7 points
+            # there with the defaults; only "scale" and lift 2 close that, and they lose 1.4-1.7
+            # points at the best grid point on average over the 12 problems. Also no better there
+            # (gap -2.3 -> -2.3..-4.0, 3x4 CV): output codes centred by the uniform mean or by 0-0.8
+            # x the frequencies, C by inverse class frequency, squared hinge, Laplace / Cauchy
+            # kernels, grids over lift, normalize or kernel, one-vs-one MMR (-2.5 nested, 12 folds,
+            # although +0.8 over SVC at the best grid point), per-class score offsets fitted on the
+            # training scores, a multi-scale Gaussian (the mean over sigma / sqrt 2, sigma, sigma
+            # sqrt 2: -2.8 nested).
             {"C": [0.1, 0.3, 1, 3, 10],
              "sigma": [0.1, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.6, 0.7, 1.0, 1.5,
                        2.5]}),
