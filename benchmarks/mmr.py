@@ -45,6 +45,7 @@ import json
 import platform
 import time
 import warnings
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -100,15 +101,17 @@ MODELS = {
 }
 
 
-def datasets(only: list[str] | None = None):
-    """(name, X, y, split seed) of every benchmark problem, in order."""
+def datasets(only: list[str] | None = None, seeds: Sequence[int] = SYNTHETIC["seeds"]):
+    """(name, X, y, split seed) of every benchmark problem, in order; ``seeds``: those of
+    the synthetic problems (the benchmark's are 0-2; others give fresh problems to check
+    on)."""
     for name, loader in BUNDLED.items():
         if not only or name in only:
             X, y = loader(return_X_y=True)
             yield name, X, y, 0
     for n in SYNTHETIC["n_samples"]:
         for k in SYNTHETIC["n_classes"]:
-            for seed in SYNTHETIC["seeds"]:
+            for seed in seeds:
                 name = f"syn_{n}_{k}_{seed}"
                 if not only or name in only:
                     X, y = make_classification(n_samples=n, n_classes=k, random_state=seed,
@@ -269,7 +272,7 @@ def merge(paths: list[Path], out: Path) -> dict:
         if d["config"] != config:
             raise ValueError("the runs to merge have different configurations")
     rows = {r["data"]: r for d in docs for r in d["rows"]}
-    order = [name for name, *_ in datasets()]
+    order = [name for name, *_ in datasets(seeds=config["synthetic"]["seeds"])]
     doc = {"config": {**config, "runs_merged": len(docs)},
            "summary": summarise([rows[n] for n in order if n in rows]),
            "rows": [rows[n] for n in order if n in rows]}
@@ -287,6 +290,8 @@ def main(argv: list[str] | None = None) -> dict:
     ap.add_argument("--splits", type=int, default=4, help="outer stratified folds")
     ap.add_argument("--cv-repeats", type=int, default=3,
                     help="repeats of the outer cross-validation (different shuffles)")
+    ap.add_argument("--seeds", nargs="+", type=int, default=list(SYNTHETIC["seeds"]),
+                    help="seeds of the synthetic problems (default 0 1 2, the benchmark's)")
     ap.add_argument("--inner-splits", type=int, default=5,
                     help="stratified folds of the grid search's inner CV (the same for "
                          "both models; 3 before 2026-12-16)")
@@ -301,7 +306,7 @@ def main(argv: list[str] | None = None) -> dict:
         return merge(args.merge, args.out)
     config = {"grids": {m: g for m, (_, g) in MODELS.items()},
               "mmr_defaults": MODELS["MMR"][0]().get_params(),
-              "synthetic": {**SYNTHETIC, **SYNTHETIC_ARGS},
+              "synthetic": {**SYNTHETIC, **SYNTHETIC_ARGS, "seeds": list(args.seeds)},
               "outer_cv": f"RepeatedStratifiedKFold(n_splits={args.splits}, "
                           f"n_repeats={args.cv_repeats}, random_state=problem seed), "
                           "paired: both models on the same folds (before 2026-12-15: "
@@ -325,7 +330,7 @@ def main(argv: list[str] | None = None) -> dict:
     print("           data n_trn | MMR test (cv) params | SVC test (cv) params | gap | "
           "fit CPU MMR / SVC (ratio) | predict CPU | MMR solver, warnings")
     with threadpool_limits(1):
-        for name, X, y, seed in datasets(args.only):
+        for name, X, y, seed in datasets(args.only, args.seeds):
             rows.append(bench(name, X, y, seed, args.repeats, args.splits,
                               args.cv_repeats, args.jobs, args.inner_splits))
             print_row(rows[-1])
