@@ -52,3 +52,11 @@ def test_merge_joins_disjoint_runs_and_refuses_a_different_inner_cv(mmr_bench, t
     assert merged["summary"]["n_problems"] == 2
     with pytest.raises(ValueError, match="different configurations"):
         mmr_bench.main(["--merge", str(a), str(c), "--out", str(tmp_path / "n.json")])
+
+
+def test_seeds_give_fresh_synthetic_problems(mmr_bench):
+    assert list(mmr_bench.datasets(["syn_200_3_7"])) == []  # not among the benchmark's
+    ((name, X, y, seed),) = mmr_bench.datasets(["syn_200_3_7"], seeds=[7])
+    assert (name, seed, X.shape, np.unique(y).size) == ("syn_200_3_7", 7, (200, 20), 3)
+    (_, X0, *_), = mmr_bench.datasets(["syn_200_3_0"])
+    assert not np.allclose(X, X0)
