@@ -16,6 +16,9 @@ def mmr_bench():
     spec = importlib.util.spec_from_file_location("mmr_benchmark", SCRIPT)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
+    (make_mmr, _), (make_svc, _) = module.MODELS["MMR"], module.MODELS["SVC"]
+    module.MODELS = {"MMR": (make_mmr, {"C": [0.3, 3], "sigma": [0.3, 0.5, 1.0]}),
+                     "SVC": (make_svc, {"C": [1, 100], "gamma": [0.01, 0.1]})}  # small grids
     return module
 
 
