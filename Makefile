@@ -22,7 +22,7 @@ demo: $(STAMP)
 	$(VENV)/bin/robotplay demo --out $(OUT)/demo
 
 test: $(STAMP)
-	@$(PY) -m pytest -q tests; rc=$$?; \
+	@$(PY) -m pytest -q -n auto --dist worksteal --durations=10 tests; rc=$$?; \
 	if [ $$rc -eq 5 ]; then echo "error: the test suite collected no test"; exit 1; fi; exit $$rc
 
 lint: $(STAMP)
