@@ -12,7 +12,7 @@ import importlib
 import sys
 
 COMMANDS = ("tasks", "station", "skill", "sense_study", "converge", "play", "hierarchy",
-            "execute", "demo")
+            "execute", "demo", "report")
 
 
 class UserError(Exception):

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from learning.policy import not_holding
+from learning.policy import not_holding, success_curve
 
 COLORS = ("tab:red", "tab:blue", "tab:green", "tab:orange", "tab:purple", "tab:brown")
 
@@ -48,9 +48,33 @@ def plot_success(path: Path, successes: Sequence[int], curve: Sequence[float], *
     fig.savefig(path, dpi=100)
 
 
-def plot_ecm(ecm, path: Path) -> None:
+def plot_success_by_state(path: Path, successes: Sequence[int], states: Sequence[str],
+                          order: Sequence[str], *, window: int, title: str) -> None:
+    """Per true state: the success rate over that state's last ``window`` roll-outs,
+    plotted at the roll-outs where the state came up (so a state that never succeeds
+    shows, however well the others do)."""
+    fig, ax = _figure(7, 3.5)
+    states = list(states)
+    for k, state in enumerate(order):
+        idx = [i for i, s in enumerate(states) if s == state]
+        if not idx:
+            continue
+        curve = success_curve([successes[i] for i in idx], window)
+        ax.plot(np.asarray(idx) + 1, curve, ".-", ms=4, color=COLORS[k % len(COLORS)],
+                label=f"{state} ({len(idx)} roll-outs)")
+    ax.set_ylim(-0.05, 1.05)
+    ax.set_xlabel("roll-out")
+    ax.set_ylabel(f"success, last {window} of the state")
+    ax.set_title(title)
+    ax.legend(loc="lower right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+
+
+def plot_ecm(ecm, path: Path, task: str | None = None) -> None:
     """The ECM drawn like the paper's Fig. 4: root, sensing clips, state clips,
-    preparatory clips; edge width by hop probability."""
+    preparatory clips; edge width by hop probability. ``task`` names the session's task in
+    the title (default: the complex skill's name)."""
     sensing = list(ecm.sensing_actions)
     preps = list(ecm.preparatory_skills)
     states = [(s, st) for s in sensing for st in ecm.states(s)]
@@ -99,7 +123,7 @@ def plot_ecm(ecm, path: Path) -> None:
     ax.set_xlim(-0.2, width + 0.2)
     ax.set_ylim(-0.5, 3.5)
     ax.axis("off")
-    ax.set_title(f"learned ECM of {ecm.skill} after {len(ecm.history)} roll-outs "
+    ax.set_title(f"learned ECM of {task or ecm.skill} after {len(ecm.history)} roll-outs "
                  f"(edge width = hop probability)")
     fig.tight_layout()
     fig.savefig(path, dpi=100)

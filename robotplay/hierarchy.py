@@ -134,6 +134,9 @@ def run_hierarchy(args) -> dict:
     from robotplay.figures import plot_hierarchy
 
     plot_hierarchy(doc, out / "hierarchy.png")
+    from robotplay.report_page import write_report_page
+
+    write_report_page(out)
     return doc
 
 

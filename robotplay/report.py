@@ -15,6 +15,19 @@ SUMMARY_KEYS = ("task", "rollouts_done", "success_last_20", "learned", "learned_
                 "wall_seconds")
 
 
+def success_by_state(states, successes, order, window: int = 20) -> dict:
+    """Per true state (in ``order``): roll-outs and successes over the session and over
+    its last ``window`` roll-outs (a state absent from the window has 0 there)."""
+    pairs = list(zip(states, successes, strict=True))
+    out = {}
+    for state in order:
+        all_ = [bool(k) for s, k in pairs if s == state]
+        last = [bool(k) for s, k in pairs[-window:] if s == state]
+        out[state] = {"rollouts": len(all_), "successes": sum(all_),
+                      f"last_{window}": {"rollouts": len(last), "successes": sum(last)}}
+    return out
+
+
 def build_summary(task, cfg, store, session_seconds: float | None = None) -> dict:
     ecm = store.latest_ecm()
     rolls = store.rollouts()
@@ -39,6 +52,10 @@ def build_summary(task, cfg, store, session_seconds: float | None = None) -> dic
         "success_last_20": float(np.mean(succ[-20:])) if succ else 0.0,
         "success_curve": [round(v, 4) for v in success_curve(succ, 20)],
         "successes": [int(s) for s in succ],
+        # the experimenter's state of every roll-out (evaluation only, never the learner's)
+        "states": [r.measured_state for r in rolls],
+        "success_by_state": success_by_state([r.measured_state for r in rolls], succ,
+                                             task.state_names),
         "learned": store.get_meta("learned_at") is not None,
         "learned_at_rollout": store.get_meta("learned_at"),
         "dominant_sensing": dom,
@@ -74,7 +91,7 @@ def build_summary(task, cfg, store, session_seconds: float | None = None) -> dic
 def write_report(task, cfg, store, out: Path, probe_arms,
                  session_seconds: float | None = None) -> dict:
     """``summary.json``, ``ecm.json``, ``success.png``, ``ecm.png``, the database figures."""
-    from robotplay.figures import plot_database, plot_ecm, plot_success
+    from robotplay.figures import plot_database, plot_ecm, plot_success, plot_success_by_state
 
     out.mkdir(parents=True, exist_ok=True)
     summary = build_summary(task, cfg, store, session_seconds)
@@ -85,12 +102,18 @@ def write_report(task, cfg, store, out: Path, probe_arms,
     plot_success(out / "success.png", summary["successes"], summary["success_curve"],
                  threshold=cfg.threshold, window=20, learned_at=summary["learned_at_rollout"],
                  title=f"{task.name}: success over roll-outs")
-    plot_ecm(store.latest_ecm(), out / "ecm.png")
-    figures = ["success.png", "ecm.png"]
+    plot_success_by_state(out / "success_by_state.png", summary["successes"],
+                          summary["states"], task.state_names, window=10,
+                          title=f"{task.name}: success per true state")
+    plot_ecm(store.latest_ecm(), out / "ecm.png", task=task.name)
+    figures = ["success.png", "success_by_state.png", "ecm.png"]
     figures += plot_database(out, store.samples(), store.load_classifiers(),
                              task.state_names, probe_arms)
     summary["figures"] = figures
     (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
+    from robotplay.report_page import write_report_page
+
+    write_report_page(out)
     return summary
 
 
@@ -104,6 +127,12 @@ def learning_lines(summary: dict, window: int = 10) -> list[str]:
     lines.append(f"success over the last {window}, every {window} roll-outs: "
                  f"{' '.join(marks) or '-'}; at the end "
                  f"{curve[-1] if curve else 0.0:.2f}")
+    by_state = summary.get("success_by_state") or {}
+    if by_state:
+        lines.append("per state, successes / roll-outs over the session (over the last 20): "
+                     + ", ".join(f"{s} {v['successes']}/{v['rollouts']} "
+                                 f"({v['last_20']['successes']}/{v['last_20']['rollouts']})"
+                                 for s, v in by_state.items()))
     lines.append(f"sensing:     {summary['dominant_sensing']} (the most probable first hop)")
     for state, prep in summary["learned_mapping"].items():
         p = summary["mapping_probabilities"][state].get(prep) if prep else None
@@ -124,3 +153,5 @@ def print_summary(summary: dict, out: Path) -> None:
         if k in rec:
             print(f"recording:  {out / rec[k]['path']}  ({k} roll-out {rec[k]['rollout']}; "
                   f"open it in a browser)")
+    print(f"report:     {out / 'report.html'}  (everything above on one page; open it in a "
+          "browser)")

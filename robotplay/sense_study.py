@@ -95,4 +95,7 @@ def run_sense_study(task, cfg, factory, store, out: Path, *, trials_per_state: i
     (out / "trials.json").write_text(json.dumps(trials, indent=1) + "\n")
     study["figures"] = plot_database(out, samples, trained, task.state_names,
                                      factory.probe_arms)
+    from robotplay.report_page import write_report_page
+
+    write_report_page(out)
     return study

@@ -58,4 +58,5 @@ def run(args) -> int:
         print(f"{name:20s} success over the last 20 {t['success_last_20']:.2f}, "
               f"{'learned' if t['learned'] else 'not learned'}; mapping {t['learned_mapping']}")
     print(f"wrote {args.out}/hierarchy.json and hierarchy.png")
+    print(f"report:     {args.out}/report.html  (open it in a browser)")
     return 0

@@ -53,4 +53,5 @@ def run(args) -> int:
     print(json.dumps({k: study[k] for k in ("task", "sensing", "success_by_state",
                                             "robot_preparation", "wall_seconds")}, indent=1))
     print(f"wrote {out / 'study.json'}")
+    print(f"report:     {out / 'report.html'}  (open it in a browser)")
     return 0
