@@ -74,8 +74,18 @@ class PlayConfig:
         def bad(field: str, why: str):
             raise PlayError(f"play config: {field}: {why}")
 
+        for f in dc.fields(self):  # types first: a YAML string where a number belongs
+            v, want = getattr(self, f.name), type(f.default)
+            ok = isinstance(v, bool) if want is bool else \
+                isinstance(v, int) and not isinstance(v, bool) if want is int else \
+                isinstance(v, int | float) and not isinstance(v, bool) if want is float else \
+                isinstance(v, want)
+            if not ok:
+                bad(f.name, f"{v!r} is not a{'n' if want is int else ''} {want.__name__}")
         if not self.task:
             bad("task", "empty")
+        if not 0 <= self.seed < 2**63:
+            bad("seed", f"{self.seed} not in [0, 2**63)")
         if not 1 <= int(self.samples_per_state) <= 1000:
             bad("samples_per_state", f"{self.samples_per_state} not in [1, 1000]")
         if not 0 <= int(self.rollouts) <= 100000:

@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from learning.config import is_rollout_seed
-from tasks.vocabulary import Reward, SkillRun, measured_reward, wrap_deg
+from tasks.vocabulary import Reward, SkillRun, library_skill_names, measured_reward, wrap_deg
 
 N = 40  # samples per fake log
 WEIGH = "weigh"
@@ -55,8 +55,10 @@ class FakeRobotFactory:
     subtasks: tuple = ()  # the grasp tasks of a placement (their skills and fake models)
 
     def available_skills(self) -> set[str]:
+        """The task's skills that the skill library has (as the simulated robot's: a name
+        the library lacks is refused, not faked), less ``without``."""
         names = {*self.task.skills(), WEIGH, *(s for t in self.subtasks for s in t.skills())}
-        return names - set(self.without)
+        return (names & library_skill_names()) - set(self.without)
 
     def owner(self, skill: str):
         """The task whose fake model a skill follows: this task's, else a grasp task's."""

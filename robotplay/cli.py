@@ -31,8 +31,15 @@ def print_report(out: dict, as_json: bool) -> None:
         print(f"{k:>{width}}: {v}")
 
 
+class Parser(argparse.ArgumentParser):
+    """argparse with a one-line error (the usage is one ``-h`` away)."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} -h)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="robotplay",
         description="Robotic playing for hierarchical complex skill learning (simulated).",
     )

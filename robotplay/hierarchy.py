@@ -93,14 +93,22 @@ def run_hierarchy(args) -> dict:
     from learning.config import PlayError
     from robotplay.session import open_session, play_session
 
+    from robotplay.session import take_folder
+    from robotplay.store import FILENAME
+
     out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
     doc = {"goals": list(args.goal), "tasks": {}}
     tasks = plan(args.goal)
-    unknown = set(getattr(args, "database_sources", None) or {}) - {t.name for t in tasks}
+    sources = getattr(args, "database_sources", None) or {}
+    unknown = set(sources) - {t.name for t in tasks}
     if unknown:
         raise PlayError(f"--database-from {sorted(unknown)}: not a task these goals learn "
                         f"({', '.join(t.name for t in tasks)})")
+    for name, src in sources.items():  # before anything is trained
+        if not (Path(src) / FILENAME).is_file():
+            raise PlayError(f"--database-from {name}={src}: no experiment store there "
+                            f"({FILENAME} missing)")
+    take_folder(out)
     for task in tasks:
         d = out / task.name
         subs = load_subskills(task, out) if task.requires_grasp else {}

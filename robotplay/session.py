@@ -86,6 +86,36 @@ def resolve_config(args, task, store_config: dict | None):
         raise UserError(str(e)) from None
 
 
+def take_folder(out: Path) -> None:
+    """Create ``out`` if needed and take its lock for this process (UserError if ``out``
+    is a file or another process works in it; nothing is written then)."""
+    from robotplay.folder_lock import FolderInUse, lock_folder
+
+    if out.exists() and not out.is_dir():
+        raise UserError(f"--out {out}: is a file, not a folder")
+    if not out.exists():
+        try:
+            out.mkdir(parents=True)
+        except OSError as e:
+            raise UserError(f"--out {out}: cannot create the folder ({e.strerror})") from None
+    try:
+        lock_folder(out)
+    except FolderInUse as e:
+        raise UserError(str(e)) from None
+
+
+def release_folder(out: Path) -> None:
+    """Undo :func:`take_folder` for a folder it created: the lock, then the empty folder."""
+    from robotplay.folder_lock import LOCKFILE, unlock_folder
+
+    unlock_folder(out)
+    (out / LOCKFILE).unlink(missing_ok=True)
+    try:
+        out.rmdir()
+    except OSError:
+        pass
+
+
 def open_session(args, out: Path):
     """(task, config, factory, store) of a new session in ``out`` or, with ``--resume``,
     of the one stored there; ``--database-from DIR`` copies DIR's finished database."""
@@ -98,12 +128,31 @@ def open_session(args, out: Path):
     if args.resume:
         if not (out / FILENAME).is_file():
             raise UserError(f"--resume: {out} holds no experiment store ({FILENAME})")
-        store = ExperimentStore.open(out)
+        store = ExperimentStore.open(out)  # a damaged store is refused before the lock
+        try:
+            take_folder(out)
+        except UserError:
+            store.close()
+            raise
         task = store.task()
         if args.task and args.task != task.name:
             raise UserError(f"--resume: the stored session learns task {task.name!r}, not "
                             f"{args.task!r}")
-        cfg = resolve_config(args, task, store.config())
+        stored = store.config()
+        cfg = resolve_config(args, task, stored)
+        if cfg.rollouts != stored["rollouts"]:
+            done = store.n_rollouts()
+            if cfg.rollouts < done:
+                store.close()
+                raise UserError(f"--resume --rollouts {cfg.rollouts}: the store already holds "
+                                f"{done} roll-outs")
+            history = store.get_meta("history", []) or []
+            history.append({"change": "rollouts", "from": stored["rollouts"],
+                            "to": cfg.rollouts, "rollouts_done": done,
+                            "at": time.strftime("%Y-%m-%dT%H:%M:%S")})
+            store.set_meta("history", history)
+            print(f"extending the session from {stored['rollouts']} to {cfg.rollouts} "
+                  f"roll-outs ({done} done; recorded in the store's history)", flush=True)
         store.set_meta("config", cfg.to_dict())
         robot = store.get_meta("robot")
         if robot != args.robot:
@@ -121,6 +170,14 @@ def open_session(args, out: Path):
             check_skills(task, cfg, factory.available_skills())  # before creating the store
         except ValueError as e:
             raise UserError(str(e)) from None
+        if args.database_from and not (Path(args.database_from) / FILENAME).is_file():
+            raise UserError(f"--database-from {args.database_from}: no experiment store there "
+                            f"({FILENAME} missing)")
+        created = not out.exists()
+        take_folder(out)
+        if (out / FILENAME).exists():  # made by a process that finished in between
+            raise UserError(f"{out} already holds a session: continue it with --resume, "
+                            f"or choose another --out")
         store = ExperimentStore.create(out, cfg.to_dict(), task.to_dict())
         store.set_meta("robot", args.robot)
         store.set_meta("fake_options", fake)
@@ -129,7 +186,10 @@ def open_session(args, out: Path):
                 prov = store.copy_database(args.database_from)
             except StoreError:
                 store.close()
-                (out / FILENAME).unlink()
+                for p in out.glob(f"{FILENAME}*"):
+                    p.unlink()
+                if created:
+                    release_folder(out)
                 raise
             print(f"haptic database of {prov['books']} books taken from "
                   f"{args.database_from}", flush=True)

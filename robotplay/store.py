@@ -155,13 +155,17 @@ class ExperimentStore:
                              f"--out folder of a 'robotplay play' run?")
         conn = cls._connect(path)
         try:
+            check = conn.execute("PRAGMA quick_check").fetchone()[0]
+            if check != "ok":
+                raise sqlite3.DatabaseError(check)
             rows = dict(conn.execute("SELECT key, value FROM meta").fetchall())
             for table in ("books", "samples", "preps", "classifiers", "rollouts", "ecm"):
                 conn.execute(f"SELECT count(*) FROM {table}").fetchone()
         except sqlite3.DatabaseError as e:
             conn.close()
-            raise StoreError(f"{path}: not a robotplay experiment store (corrupt or another "
-                             f"kind of file: {e})") from None
+            raise StoreError(f"{path}: damaged or not a robotplay experiment store "
+                             f"({str(e)[:120]}); restore it from a copy, or start afresh in "
+                             f"another --out") from None
         if json.loads(rows.get("format", "null")) != FORMAT or \
                 json.loads(rows.get("version", "null")) != VERSION:
             conn.close()

@@ -349,6 +349,27 @@ def _load(where: str, **source) -> Task:
     return validate_task(task, where)
 
 
+def _read_yaml_text(path: Path) -> str:
+    """The text of a task file, checked to be UTF-8 YAML (errors name the file and line)."""
+    import yaml
+
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as e:
+        raise TaskError(f"{path}: not a text (UTF-8) file: undecodable byte at offset "
+                        f"{e.start}") from None
+    except OSError as e:
+        raise TaskError(f"{path}: cannot read ({e.strerror})") from None
+    try:
+        yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None) or getattr(e, "context_mark", None)
+        at = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(e, "problem", None) or str(e).splitlines()[0]
+        raise TaskError(f"{path}: YAML syntax error{at}: {problem}") from None
+    return text
+
+
 def task_names() -> list[str]:
     """Names of the shipped tasks (``tasks/*.yaml``)."""
     return sorted(p.stem for p in TASKS_DIR.glob("*.yaml"))
@@ -366,7 +387,7 @@ def load_task(name_or_path: str | Path) -> Task:
         path = Path(text)
         if not path.is_file():
             raise TaskError(f"task file not found: {path}")
-        return _load(str(path), filename=str(path))
+        return _load(str(path), data=_read_yaml_text(path))
     if text not in task_names():
         raise TaskError(f"unknown task {text!r} (known: {', '.join(task_names())})")
     return copy.deepcopy(_shipped(text))

@@ -16,11 +16,20 @@ The simulated robot (``robotplay.sim_robot``) and the physics-free stand-in
 import dataclasses as dc
 import math
 from collections.abc import Mapping
+from pathlib import Path
 
 import numpy as np
 
 HapticLog = dict[str, dict[str, np.ndarray]]
 ARMS = ("left", "right")
+# The skill library: one YAML per skill (parsed by skills.library, which needs Drake); its
+# names are what any robot, the physics-free fake included, can run.
+SKILL_LIBRARY = Path(__file__).resolve().parents[1] / "skills" / "library"
+
+
+def library_skill_names() -> frozenset[str]:
+    """Names of the shipped skills (the file names of skills/library/*.yaml)."""
+    return frozenset(p.stem for p in SKILL_LIBRARY.glob("*.yaml"))
 
 
 @dc.dataclass
