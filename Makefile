@@ -4,7 +4,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 OUT    ?= out
 
-.PHONY: venv demo test lint bench recordings clean
+.PHONY: venv demo test lint bench recordings results clean
 venv: $(STAMP)
 
 $(STAMP): pyproject.toml
@@ -31,8 +31,12 @@ lint: $(STAMP)
 recordings: $(STAMP)
 	$(PY) tools/record_skills.py --task book_grasp --task handover_grasp --task box_place:1 --out $(OUT)/recordings --workers 2
 	@mkdir -p $(OUT)/recordings/hierarchy
-	$(VENV)/bin/robotplay execute --model benchmarks/results/hierarchy_handover_s10_r60_k2/drop_into_box --state open --seed 1 --greedy --record $(OUT)/recordings/hierarchy/drop_into_box.html
-	$(VENV)/bin/robotplay execute --model benchmarks/results/hierarchy_handover_s10_r60_k2/lean_against_wall --state top --seed 1 --greedy --record $(OUT)/recordings/hierarchy/lean_against_wall.html
+	$(VENV)/bin/robotplay execute --model benchmarks/results/hierarchy/drop_into_box --state open --seed 1 --greedy --record $(OUT)/recordings/hierarchy/drop_into_box.html
+	$(VENV)/bin/robotplay execute --model benchmarks/results/hierarchy/lean_against_wall --state top --seed 1 --greedy --record $(OUT)/recordings/hierarchy/lean_against_wall.html
+
+results: $(STAMP)
+	$(PY) tools/make_results.py
+	$(PY) tools/cli_docs.py
 
 bench: $(STAMP)
 	for b in benchmarks/*.py; do $(PY) $$b || exit 1; done

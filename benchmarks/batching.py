@@ -6,7 +6,7 @@ and the K updates are applied afterwards, in order; K = 1 is the sequential agen
 ``ps`` agent of the paper's study (10 000 agents x 1 500 roll-outs, its three sensing
 accuracies) for K = 1, 2, 4, 8, 16 and N_p = 6, 20, both reward models (thresholds 0.9
 predicted-state, 0.85 true-state: the true-state ceiling is 0.93 x 0.98 = 0.911). Prints a
-table and saves benchmarks/results/batching.json.
+table and saves benchmarks/results/batching/batching.json.
 
 Run: .venv/bin/python benchmarks/batching.py [--agents 10000]
 """
@@ -20,9 +20,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from benchmarks.run_record import RESULTS, record_run  # noqa: E402
 from learning.convergence import StudyParams, simulate  # noqa: E402
 
-OUT = Path(__file__).with_name("results") / "batching.json"
+OUT = RESULTS / "batching" / "batching.json"
 
 
 def main(argv=None) -> dict:
@@ -58,6 +59,7 @@ def main(argv=None) -> dict:
     out = Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(doc, indent=1) + "\n")
+    record_run(out, time.perf_counter() - t0, argv)
     print(f"wrote {out}")
     return doc
 

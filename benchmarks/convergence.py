@@ -7,9 +7,9 @@ roll-out with average success >= 0.9) and, for the active agents, the reduction 
 against ps, the boredom rate and the extra preparatory skills a bored agent's paths cost.
 Then times the same work done by straightforward per-agent Python loops of real
 ``learning.ecm.ECM`` (and ``learning.active.ActiveAgent``) agents on a subset of agents
-and extrapolates. Prints tables and writes benchmarks/results/convergence.json (the keys
+and extrapolates. Prints tables and writes benchmarks/results/convergence/convergence.json (the keys
 of the ps-only version are kept: ``models`` holds the ps agent) and the figures
-benchmarks/results/convergence_<reward model>_{curves,rollouts}.png.
+benchmarks/results/convergence/convergence_<reward model>_{curves,rollouts}.png.
 
     .venv/bin/python benchmarks/convergence.py [--agents N] [--rollouts T] [--loop-agents K]
         [--agent ps active active+compose] [--model true-state predicted-state]
@@ -22,6 +22,7 @@ import json
 import os
 import platform
 import resource
+import sys
 import time
 import tracemalloc
 from pathlib import Path
@@ -42,7 +43,10 @@ from learning.convergence import (
 from learning.convergence_active_loop import simulate_active_loop
 from robotplay.figures import plot_convergence
 
-RESULTS = Path(__file__).resolve().parent / "results"
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from benchmarks.run_record import RESULTS, record_run  # noqa: E402
+
+RESULTS = RESULTS / "convergence"
 PREP = (6, 20, 30, 39)
 
 
@@ -64,6 +68,7 @@ def _row(r, n_sensing: int, n_states: int) -> dict:
 
 
 def main(argv: list[str] | None = None) -> dict:
+    started = time.perf_counter()
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--agents", type=int, default=10_000)
     ap.add_argument("--rollouts", type=int, default=1500)
@@ -175,6 +180,7 @@ def main(argv: list[str] | None = None) -> dict:
 
     report["machine"]["loadavg_end"] = os.getloadavg()
     (args.out / "convergence.json").write_text(json.dumps(report, indent=1) + "\n")
+    record_run(args.out / "convergence.json", time.perf_counter() - started, argv)
     print(f"wrote {args.out / 'convergence.json'}")
     return report
 

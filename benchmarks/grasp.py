@@ -2,8 +2,9 @@
 
 Each trial draws a book from the task's ranges with its placement noise (±1 cm, ±5° for
 book_grasp) from one seeded numpy Generator; trial i uses the same book in every state.
-Prints one line per trial (as trials finish) and saves benchmarks/results/grasp.json (success
-rate per state, timing, trials in book-then-state order, the same whatever ``--workers``).
+Prints one line per trial (as trials finish) and saves
+benchmarks/results/grasp_<task>/grasp.json (success rate per state, timing, trials in
+book-then-state order, the same whatever ``--workers``).
 
 Run: .venv/bin/python benchmarks/grasp.py --task book_grasp --n 10 --seed 0 [--workers 2]
 """
@@ -21,12 +22,14 @@ _HERE = Path(__file__).resolve().parent
 sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 sys.path.insert(0, str(_HERE.parent))
 
+from benchmarks.run_record import RESULTS, record_run  # noqa: E402
 from robotplay.parallel import run_tasks  # noqa: E402
 from skills.book_grasp import run_trial  # noqa: E402
 from skills.sampling import draw_object  # noqa: E402
 from tasks import load_task  # noqa: E402
 
-OUT = Path(__file__).with_name("results") / "grasp.json"
+# the default result folder of a task (benchmarks/results/<folder>/grasp.json)
+FOLDERS = {"book_grasp": "grasp_tabletop", "handover_grasp": "grasp_handover"}
 
 
 def main(argv=None) -> dict:
@@ -36,7 +39,8 @@ def main(argv=None) -> dict:
     ap.add_argument("--task", default="book_grasp", help="task name or YAML file")
     ap.add_argument("--states", default="", help="comma-separated states (default: all)")
     ap.add_argument("--workers", type=int, default=1, help="trials run in parallel processes")
-    ap.add_argument("--out", default=str(OUT))
+    ap.add_argument("--out", default=None,
+                    help="result file (default benchmarks/results/grasp_<task>/grasp.json)")
     a = ap.parse_args(argv)
     task = load_task(a.task)
     states = [s for s in a.states.split(",") if s] or list(task.state_names)
@@ -87,9 +91,11 @@ def main(argv=None) -> dict:
         "trials": trials,
     }
     print("success rate:", {s: f"{r:.0%}" for s, r in rate.items()}, result["timing"])
-    out = Path(a.out)
+    out = Path(a.out) if a.out else \
+        RESULTS / FOLDERS.get(task.name, f"grasp_{task.name}") / "grasp.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=2) + "\n")
+    record_run(out, time.perf_counter() - t0, argv)
     return result
 
 

@@ -10,7 +10,7 @@ only). Which one the haptic pipeline uses is decided from this table
 (``estimation.model_selection.make_classifier``).
 
 Run: .venv/bin/python benchmarks/haptic_normalisation.py [--store DIR ...] [--seed 0]
-Writes benchmarks/results/haptic_normalisation.json.
+Writes benchmarks/results/haptic_normalisation/haptic_normalisation.json.
 """
 
 from __future__ import annotations
@@ -27,8 +27,9 @@ _HERE = Path(__file__).resolve().parent
 sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 sys.path.insert(0, str(_HERE.parent))
 
-RESULTS = _HERE / "results"
-STORES = ["play_tasks_s10_r60_k2", "hierarchy_drop_s10_r60_k2/drop_into_box",
+from benchmarks.run_record import RESULTS, record_run  # noqa: E402
+
+STORES = ["play_book_s10_r60_k2", "haptic_normalisation/inputs/drop_into_box",
           "play_box_s10_r40"]
 OPTIONS = ("sphere", "lift", "scale")
 
@@ -69,7 +70,8 @@ def main(argv=None) -> int:
     ap.add_argument("--store", action="append", help="a session folder (default: the "
                     "committed physical sessions under benchmarks/results)")
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--out", default=str(RESULTS / "haptic_normalisation.json"))
+    ap.add_argument("--out",
+                    default=str(RESULTS / "haptic_normalisation" / "haptic_normalisation.json"))
     a = ap.parse_args(argv)
     stores = [Path(s) for s in a.store] if a.store else [RESULTS / s for s in STORES]
     t0 = time.perf_counter()
@@ -78,6 +80,7 @@ def main(argv=None) -> int:
                         else s.name: score(s, a.seed) for s in stores}}
     doc["wall_seconds"] = round(time.perf_counter() - t0, 1)
     Path(a.out).write_text(json.dumps(doc, indent=1) + "\n")
+    record_run(a.out, doc["wall_seconds"], argv)
     print("->", a.out)
     return 0
 

@@ -13,7 +13,7 @@ training split both models (each behind a StandardScaler) get a grid search over
 kernel width with the *same* stratified inner folds (5 by default, scikit-learn's
 ``GridSearchCV`` default; grids of 65 and 45 points, kept in the JSON config); the tuned
 pipeline is refitted on the whole outer training split and scored on its test fold. (Before
-2026-12-16 the inner CV had 3 folds; that run is kept as results/mmr_inner3.json, and
+2026-12-16 the inner CV had 3 folds; that run is kept as results/mmr/mmr_inner3.json, and
 ``--inner-splits`` sets it.)
 
 Accuracy gap of a problem: the mean over the outer folds (repeats x folds) of
@@ -32,7 +32,7 @@ and outer folds is reported, as CPU (process) and wall-clock time, and the probl
 ratio is MMR / SVC. The whole grid searches are timed too (``tune_s``, not in the ratio).
 MMR ConvergenceWarnings are counted (grid search and timed fits), not hidden.
 
-Prints a table and writes benchmarks/results/mmr.json.
+Prints a table and writes benchmarks/results/mmr/mmr.json.
 
     .venv/bin/python benchmarks/mmr.py                  # everything (about 75 min here)
     .venv/bin/python benchmarks/mmr.py --only iris syn_500_5_0 --repeats 3
@@ -43,6 +43,7 @@ from __future__ import annotations
 import argparse
 import json
 import platform
+import sys
 import time
 import warnings
 from collections.abc import Sequence
@@ -66,7 +67,10 @@ from threadpoolctl import threadpool_limits
 
 from estimation.mmr import MMRClassifier
 
-RESULTS = Path(__file__).resolve().parent / "results"
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from benchmarks.run_record import RESULTS, record_run  # noqa: E402
+
+RESULTS = RESULTS / "mmr"
 BUNDLED = {"iris": load_iris, "wine": load_wine, "breast_cancer": load_breast_cancer,
            "digits": load_digits}
 SYNTHETIC = {"n_samples": (200, 500, 1000, 2000), "n_classes": (3, 5, 10),
@@ -283,6 +287,7 @@ def merge(paths: list[Path], out: Path) -> dict:
 
 
 def main(argv: list[str] | None = None) -> dict:
+    started = time.perf_counter()
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--only", nargs="*", help="problem names (e.g. iris syn_500_5_0)")
     ap.add_argument("--repeats", type=int, default=3,
@@ -303,7 +308,9 @@ def main(argv: list[str] | None = None) -> dict:
                     help="merge these result files (disjoint --only runs) into --out")
     args = ap.parse_args(argv)
     if args.merge:
-        return merge(args.merge, args.out)
+        doc = merge(args.merge, args.out)
+        record_run(args.out, time.perf_counter() - started, argv)
+        return doc
     config = {"grids": {m: g for m, (_, g) in MODELS.items()},
               "mmr_defaults": MODELS["MMR"][0]().get_params(),
               "synthetic": {**SYNTHETIC, **SYNTHETIC_ARGS, "seeds": list(args.seeds)},
@@ -337,6 +344,7 @@ def main(argv: list[str] | None = None) -> dict:
             # written after every problem, so that an interrupted run leaves its rows
             doc = {"config": config, "summary": summarise(rows), "rows": rows}
             args.out.write_text(json.dumps(doc, indent=1) + "\n")
+    record_run(args.out, time.perf_counter() - started, argv)
     print(json.dumps(doc["summary"], indent=1))
     print(f"wrote {args.out}")
     return doc

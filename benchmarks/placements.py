@@ -46,7 +46,9 @@ _HERE = Path(__file__).resolve().parent
 sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 sys.path.insert(0, str(_HERE.parent))
 
-OUT = _HERE / "results"
+from benchmarks.run_record import RESULTS, record_run  # noqa: E402
+
+FOLDERS = {"book_grasp": "placements_tabletop", "handover_grasp": "placements_handover"}
 SCENE = "bimanual_table_placements"
 SKILLS = ("drop_into_box", "lean_against_wall")
 GRASPS = ("book_grasp", "handover_grasp")
@@ -224,7 +226,8 @@ def main(argv=None) -> dict:
     ap.add_argument("--n", type=int, default=10, help="books")
     ap.add_argument("--seed", type=int, default=7)
     ap.add_argument("--grasp", default="book_grasp", choices=GRASPS)
-    ap.add_argument("--out-dir", default=str(OUT))
+    ap.add_argument("--out-dir", default=None,
+                    help="default benchmarks/results/placements_<grasp>/")
     a = ap.parse_args(argv)
     names = list(SKILLS) if a.skill == "both" else [a.skill]
     task = load_task(a.grasp)
@@ -270,11 +273,12 @@ def main(argv=None) -> dict:
                            "grasp": t["grasp"],
                            **({n: t[n]} if n in t else {})} for t in trials]}
         suffix = "" if a.grasp == "book_grasp" else f"_{a.grasp}"
-        out = Path(a.out_dir) / f"placements_{n}{suffix}.json"
+        out = Path(a.out_dir or RESULTS / FOLDERS[a.grasp]) / f"placements_{n}{suffix}.json"
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(json.dumps(res, indent=1) + "\n")
         print(n, json.dumps(summary), "->", out)
         results[n] = res
+        record_run(out, time.perf_counter() - t0, argv)
     return results
 
 

@@ -25,13 +25,14 @@ _HERE = Path(__file__).resolve().parent
 sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 sys.path.insert(0, str(_HERE.parent))
 
+from benchmarks.run_record import RESULTS, record_run  # noqa: E402
 from learning.config import trial_seed  # noqa: E402
 from learning.rollout import trial  # noqa: E402
 from robotplay.parallel import run_tasks, shutdown_pools  # noqa: E402
 from robotplay.sim_robot import SimRobotFactory  # noqa: E402
 from tasks import load_task  # noqa: E402
 
-OUT = Path(__file__).with_name("results")
+OUT = RESULTS
 
 
 def _one(factory, task, state, seed, skill):
@@ -85,9 +86,11 @@ def main(argv=None) -> dict:
         "trials": trials,
     }
     print(json.dumps(summary, indent=1))
-    out = Path(a.out) if a.out else OUT / f"{task.name}_{a.skill}.json"
+    out = Path(a.out) if a.out else \
+        OUT / f"preparations_{task.name}_{a.skill}" / f"{task.name}_{a.skill}.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=1) + "\n")
+    record_run(out, time.perf_counter() - t0, argv)
     print("wrote", out)
     return result
 

@@ -12,7 +12,7 @@ ground truth (never available to the skills):
   not_flat = resting on an edge or on a hand, unhealthy), drift;
 - timing: simulated and wall seconds per run.
 
-Prints a summary and writes benchmarks/results/rotations.json. Example:
+Prints a summary and writes benchmarks/results/rotations/rotations.json. Example:
 
     .venv/bin/python benchmarks/rotations.py --n 8 --n-by-skill rotate_180=5,rotate_270=5 \
         --n-flip 5 --seed 0
@@ -31,6 +31,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 TARGETS = {"rotate_90": 90.0, "rotate_180": 180.0, "rotate_270": 270.0}
+from benchmarks.run_record import RESULTS, record_run  # noqa: E402
 from tasks import load_task  # noqa: E402
 from tasks.vocabulary import wrap_deg  # noqa: E402
 
@@ -121,7 +122,7 @@ def main(argv=None) -> dict:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--task", default="book_grasp", help="the task whose states to start from")
     ap.add_argument("--skills", default="rotate_90,rotate_180,rotate_270,flip")
-    ap.add_argument("--out", default=str(ROOT / "benchmarks/results/rotations.json"))
+    ap.add_argument("--out", default=str(RESULTS / "rotations" / "rotations.json"))
     args = ap.parse_args(argv)
     skills = [s for s in args.skills.split(",") if s]
     states = load_task(args.task).state_yaws()
@@ -172,6 +173,7 @@ def main(argv=None) -> dict:
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(report, indent=1))
+    record_run(out, report["wall_s_total"], argv)
     print(f"wrote {out}")
     return report
 

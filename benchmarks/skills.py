@@ -5,7 +5,7 @@
 Each shipped skill runs once on the nominal book in the binding state (MeshCat off). The
 sense study (supervisor-free robot mode) is timed with 1 and 2 workers on ``--study-books``
 books and extrapolated to the paper's N = 50 per state (one book gives one sample of every
-state); ``--full`` runs N = 50 for real. Saves benchmarks/results/skills.json.
+state); ``--full`` runs N = 50 for real. Saves benchmarks/results/skills/skills.json.
 """
 
 import argparse
@@ -21,7 +21,9 @@ _HERE = Path(__file__).resolve().parent
 sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 sys.path.insert(0, str(_HERE.parent))
 
-OUT = Path(__file__).with_name("results") / "skills.json"
+from benchmarks.run_record import RESULTS, record_run  # noqa: E402
+
+OUT = RESULTS / "skills" / "skills.json"
 
 
 def per_skill() -> dict:
@@ -61,6 +63,7 @@ def main() -> None:
     ap.add_argument("--mode", default="robot")
     args = ap.parse_args()
     books = 50 if args.full else args.study_books
+    t0 = time.perf_counter()
     result = {"per_skill": per_skill(), "sense_study": {}}
     for workers in (1, 2):
         wall = study_time(books, workers, args.mode)
@@ -68,8 +71,9 @@ def main() -> None:
             "books": books, "wall_seconds": round(wall, 1),
             "extrapolated_N50_wall_seconds": round(wall * 50 / books, 1), "mode": args.mode}
         print(workers, result["sense_study"][f"workers_{workers}"], flush=True)
-    OUT.parent.mkdir(exist_ok=True)
+    OUT.parent.mkdir(parents=True, exist_ok=True)
     OUT.write_text(json.dumps(result, indent=2))
+    record_run(OUT, time.perf_counter() - t0)
     print(json.dumps(result, indent=2))
 
 

@@ -16,7 +16,7 @@
 Each figure is the median over ``--repeats`` fresh worlds of simulated seconds / wall seconds
 of ``World.run`` (or of the replay's ``AdvanceTo``), in one process, one core. Results are
 kept per ``--label`` (e.g. ``before`` measured on the code before a change, ``after``) in
-benchmarks/results/station_rtf.json, so the file holds both sides of a comparison.
+benchmarks/results/station_rtf/station_rtf.json, so the file holds both sides of a comparison.
 
 Run: .venv/bin/python benchmarks/station_rtf.py --label after [--repeats 3] [--only press]
 """
@@ -39,12 +39,13 @@ _HERE = Path(__file__).resolve().parent
 sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 sys.path.insert(0, str(_HERE.parent))
 
+from benchmarks.run_record import RESULTS, record_run  # noqa: E402
 from diagrams.scenario import load_scenario  # noqa: E402
 from robotplay.commands.station import STIFF, demo_program  # noqa: E402
 from skills.phases import ArmTarget, Phase, Program  # noqa: E402
 from skills.world import World  # noqa: E402
 
-OUT = Path(__file__).with_name("results") / "station_rtf.json"
+OUT = RESULTS / "station_rtf" / "station_rtf.json"
 
 
 def free_motion() -> Program:
@@ -216,6 +217,7 @@ def profile(program: Program, lines: int = 12) -> list[str]:
 
 
 def main(argv=None) -> dict:
+    t0 = time.perf_counter()
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--label", default="after", help="key the results are kept under")
     ap.add_argument("--repeats", type=int, default=3)
@@ -255,6 +257,7 @@ def main(argv=None) -> dict:
                       "plant alone with C++ sources (benchmarks/station_rtf.py)")
     out.parent.mkdir(exist_ok=True)
     out.write_text(json.dumps(results, indent=2) + "\n")
+    record_run(out, time.perf_counter() - t0, argv)
     print(json.dumps(results, indent=2))
     return results
 

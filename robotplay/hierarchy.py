@@ -91,9 +91,7 @@ def _finished(cfg, store, d: Path) -> bool:
 def run_hierarchy(args) -> dict:
     """Learn every task of ``args.goal`` in order (resuming or reusing finished ones)."""
     from learning.config import PlayError
-    from robotplay.session import open_session, play_session
-
-    from robotplay.session import take_folder
+    from robotplay.session import open_session, play_session, take_folder
     from robotplay.store import FILENAME
 
     out = Path(args.out)
