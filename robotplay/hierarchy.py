@@ -91,8 +91,7 @@ def _finished(cfg, store, d: Path) -> bool:
 def run_hierarchy(args) -> dict:
     """Learn every task of ``args.goal`` in order (resuming or reusing finished ones)."""
     from learning.config import PlayError
-    from robotplay.session import open_session, play_session, take_folder
-    from robotplay.store import FILENAME
+    from robotplay.session import check_database_source, open_session, play_session, take_folder
 
     out = Path(args.out)
     doc = {"goals": list(args.goal), "tasks": {}}
@@ -103,9 +102,7 @@ def run_hierarchy(args) -> dict:
         raise PlayError(f"--database-from {sorted(unknown)}: not a task these goals learn "
                         f"({', '.join(t.name for t in tasks)})")
     for name, src in sources.items():  # before anything is trained
-        if not (Path(src) / FILENAME).is_file():
-            raise PlayError(f"--database-from {name}={src}: no experiment store there "
-                            f"({FILENAME} missing)")
+        check_database_source(src, f"--database-from {name}=")
     take_folder(out)
     for task in tasks:
         d = out / task.name

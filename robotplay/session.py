@@ -86,6 +86,17 @@ def resolve_config(args, task, store_config: dict | None):
         raise UserError(str(e)) from None
 
 
+def check_database_source(src: str | Path, flag: str = "--database-from") -> None:
+    """UserError unless ``src`` is a folder holding an experiment store."""
+    from robotplay.store import FILENAME
+
+    what = f"{flag}{'' if flag.endswith('=') else ' '}{src}"
+    if not Path(src).is_dir():
+        raise UserError(f"{what}: the folder does not exist")
+    if not (Path(src) / FILENAME).is_file():
+        raise UserError(f"{what}: holds no experiment store ({FILENAME} missing)")
+
+
 def take_folder(out: Path) -> None:
     """Create ``out`` if needed and take its lock for this process (UserError if ``out``
     is a file or another process works in it; nothing is written then)."""
@@ -170,9 +181,8 @@ def open_session(args, out: Path):
             check_skills(task, cfg, factory.available_skills())  # before creating the store
         except ValueError as e:
             raise UserError(str(e)) from None
-        if args.database_from and not (Path(args.database_from) / FILENAME).is_file():
-            raise UserError(f"--database-from {args.database_from}: no experiment store there "
-                            f"({FILENAME} missing)")
+        if args.database_from:
+            check_database_source(args.database_from)
         created = not out.exists()
         take_folder(out)
         if (out / FILENAME).exists():  # made by a process that finished in between
