@@ -89,7 +89,7 @@ def build_summary(task, cfg, store, session_seconds: float | None = None) -> dic
 
 
 def write_report(task, cfg, store, out: Path, probe_arms,
-                 session_seconds: float | None = None) -> dict:
+                 session_seconds: float | None = None, page: bool = True) -> dict:
     """``summary.json``, ``ecm.json``, ``success.png``, ``ecm.png``, the database figures."""
     from robotplay.figures import plot_database, plot_ecm, plot_success, plot_success_by_state
 
@@ -111,9 +111,10 @@ def write_report(task, cfg, store, out: Path, probe_arms,
                              task.state_names, probe_arms)
     summary["figures"] = figures
     (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
-    from robotplay.report_page import write_report_page
+    if page:
+        from robotplay.report_page import write_report_page
 
-    write_report_page(out)
+        write_report_page(out)
     return summary
 
 

@@ -39,6 +39,33 @@ def session_kind(d: Path) -> str:
                       "summary when it is resumed and finishes)")
 
 
+def refresh_play_summary(d: Path) -> bool:
+    """Rebuild a play session's summary.json and figures from its experiment store with
+    the present code (nothing is simulated); False when ``d`` has no store."""
+    from learning.config import PlayConfig
+    from robotplay.report import write_report
+    from robotplay.session import make_factory
+    from robotplay.store import FILENAME, ExperimentStore, StoreError
+
+    if not (d / FILENAME).is_file():
+        return False
+    try:
+        with ExperimentStore.open(d) as store:
+            if store.n_rollouts() == 0:
+                return False
+            task = store.task()
+            cfg = PlayConfig.from_dict(store.config())
+            factory = make_factory(store.get_meta("robot") or "sim", task,
+                                   store.get_meta("fake_options"))
+            before = d / "summary.json"  # keeps the session's own wall time
+            seconds = (json.loads(before.read_text()).get("wall_seconds") or {}).get(
+                "this_session") if before.is_file() else None
+            write_report(task, cfg, store, d, factory.probe_arms, seconds, page=False)
+    except StoreError as e:
+        raise ReportError(str(e)) from None
+    return True
+
+
 def write_report_page(d: str | Path, frames: bool = True) -> Path:
     """Write ``d/report.html`` (and of every task folder of a hierarchy); its path."""
     d = Path(d)

@@ -83,10 +83,20 @@ def lookup(doc, path: str):
     return cur
 
 
+def _per_state(v: dict) -> str:
+    return ", ".join(f"{s} {x['successes']}/{x['rollouts']} (last 20: "
+                     f"{x['last_20']['successes']}/{x['last_20']['rollouts']})"
+                     for s, x in v.items())
+
+
 REDUCE = {
     "sum": lambda v: sum(v),
     "mean_last_10": lambda v: round(sum(v[-10:]) / len(v[-10:]), 4) if v else None,
+    "outcomes": lambda v: "".join("+" if x else "." for x in v),
+    "per_state": _per_state,
 }
+HOW = {"sum": " (sum)", "mean_last_10": " (mean of the last 10)",
+       "outcomes": " (+ success, . failure)", "per_state": " (successes / roll-outs)"}
 
 
 def fmt(v) -> str:
@@ -126,7 +136,7 @@ def section(folder: str, title: str) -> str:
                               f"{h['label']!r})") from None
         if "reduce" in h:
             v = REDUCE[h["reduce"]](v)
-        how = {"sum": " (sum)", "mean_last_10": " (mean of the last 10)"}.get(h.get("reduce"), "")
+        how = HOW.get(h.get("reduce"), "")
         rows.append(f"| {h['label']} | {fmt(v)} | `{f}` `{h['path']}`{how} |")
     cmds = "\n".join(_listing(run.get("command", "")))
     commits = ", ".join(f"`{c}`" for c in _listing(run.get("commit", "")))
