@@ -66,7 +66,7 @@ underside the tips need a firmer, deeper scoop (half a thickness more, 1000 N/m)
 flat bottom face carries the book through the retract test, and the pinch goes 5 cm below
 the standing book's top (4 cm let the thumb ride up onto the spine's round).
 
-Known limits (65 of 75 wider books held at the binding; README, "Skill hierarchies"): narrow
+Known limits (measured: docs/results.md, "Tabletop grasp"): narrow
 books (12-15 cm wide) stand up but the straddling hand pushes them over (its thumb lands on
 the round spine's crest); the heaviest thick books (~1 kg) can end with the tips too shallow
 under the binding and drop at the retract test; the thinnest (~1.4 cm) fail too. The skill

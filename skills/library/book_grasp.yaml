@@ -41,11 +41,10 @@
 # The scoop pushes half a thickness deeper and twice as stiff (1000 N/m) as it did for the
 # nominal books: on a thick book the flat bottom face begins at the spine's axis, up to 2.5 cm
 # in from the edge, and a heavy one (~1 kg) stopped the softer push with the tips still on the
-# spine's round underside, from which the retract test pulled them out. Over the wider books
-# (benchmarks/grasp.py --task book_grasp, whose ranges span them; README, "Skill hierarchies")
-# 69 of 75 books held at the binding (four samples); light, narrow books (under 0.25 kg,
-# ~12.5 cm wide: they ride up on the fingers in the scoop) and the heaviest thick ones are
-# the weak part.
+# spine's round underside, from which the retract test pulled them out. Measured over the
+# wider books by benchmarks/grasp.py --task book_grasp (docs/results.md, "Tabletop grasp"):
+# light, narrow books (under 0.25 kg, ~12.5 cm wide: they ride up on the fingers in the
+# scoop) and the heaviest thick ones are the weak part.
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
 name: book_grasp
 kind: complex

@@ -119,13 +119,9 @@
 #     closes, stiff again: fingers on one cover, thumb on the other. The left hand opens and
 #     leaves; the right lifts 6 cm and holds (logged).
 # Reward: tasks.vocabulary.held_reward on the logged lift+hold (wrist |F| = the book's weight).
-# Measured (benchmarks/grasp.py --task handover_grasp --n 20, seeds 0, 1 and 2; README, "Skill
-# hierarchies"): on the wider books 72/80 (binding 19, top 18, open 19, bottom 16), 76/80
-# (20, 19, 20, 17) and 76/80 (20, 18, 20, 18); over the 60 books per state 98/92/98/85 %.
-# Before the soft grip in the air and the pinch 3.5 cm in: 72, 70 and 74 of 80; before the
-# weight-following squeeze and the slow set-down with the lift about the bottom edge: 69, 70
-# and 69; with the camera's outline deciding the turn, no squaring and a constant air
-# squeeze 59/80 and 66/80 (seeds 0, 1). Known failures: three 21.6-21.7 cm wide books jam
+# Measured by benchmarks/grasp.py --task handover_grasp --n 20 on seeds 0, 1 and 2
+# (docs/results.md, "Handover grasp"; the history of this skill is in CHANGELOG.md). Known
+# failures: three 21.6-21.7 cm wide books jam
 # the hands at top (the right palm meets the left arm's wrist while the left hand grips);
 # thin wide books (a 1.8 cm, 1.02 kg book at cover friction 0.35 slides out of the tips as
 # it swings up; three 18.5-21.7 cm wide ones at bottom); the 1.3 cm book at top and bottom;
