@@ -141,14 +141,16 @@ def open_session(args, out: Path):
             raise UserError(f"--resume: {out} holds no experiment store ({FILENAME})")
         store = ExperimentStore.open(out)  # a damaged store is refused before the lock
         try:
+            task = store.task()
+            if args.task and args.task != task.name and \
+                    load_task_arg(args.task).to_dict() != task.to_dict():
+                raise UserError(f"--resume --task {args.task}: the stored session learns "
+                                f"another task ({task.name!r}, as stored with it); leave "
+                                f"--task out")
             take_folder(out)
         except UserError:
             store.close()
             raise
-        task = store.task()
-        if args.task and args.task != task.name:
-            raise UserError(f"--resume: the stored session learns task {task.name!r}, not "
-                            f"{args.task!r}")
         stored = store.config()
         cfg = resolve_config(args, task, stored)
         if cfg.rollouts != stored["rollouts"]:

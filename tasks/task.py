@@ -20,6 +20,8 @@ import math
 from functools import cache
 from pathlib import Path
 
+import yaml
+
 from tasks.vocabulary import FurnitureSpec, PlacedThresholds, RewardThresholds, StandThresholds
 
 TASKS_DIR = Path(__file__).resolve().parent
@@ -339,12 +341,15 @@ def _check_range_bounds(w: WorldSpec, bad) -> None:
 def _load(where: str, **source) -> Task:
     from pydrake.common.yaml import yaml_load_typed
 
-    from tasks.typed_yaml import explain
+    from tasks.typed_yaml import explain, type_error
 
+    text = source.get("data") or Path(source["filename"]).read_text()
+    wrong = type_error(yaml.safe_load(text), Task)
+    if wrong:
+        raise TaskError(f"{where}: {wrong}")
     try:
         task = yaml_load_typed(schema=Task, defaults=Task(), **source)
     except (RuntimeError, ValueError, TypeError) as e:
-        text = source.get("data") or Path(source["filename"]).read_text()
         raise TaskError(f"{where}: {explain(e, text, Task())}") from None
     return validate_task(task, where)
 

@@ -39,3 +39,54 @@ def explain(error: Exception, text: str, default) -> str:
         return str(error)
     where = bad_leaf(raw, default) if isinstance(raw, dict) else None
     return f"bad value for field {where}: {error}" if where else str(error)
+
+
+def type_error(raw, tp, prefix: str = "") -> str | None:
+    """The first value of ``raw`` (parsed YAML) whose type the annotation ``tp`` (a
+    dataclass, ``list[X]``, ``dict[str, X]``, ``X | None``, a scalar) does not admit, as
+    ``field = value: expected ...``; None if all admit. Unknown keys are left to the loader."""
+    import dataclasses as dc
+    import types
+    import typing
+
+    origin, args = typing.get_origin(tp), typing.get_args(tp)
+    where = prefix or "the document"
+
+    def wrong(expected: str) -> str:
+        return f"{where} = {raw!r}: expected {expected}"
+
+    if dc.is_dataclass(tp):
+        if not isinstance(raw, dict):
+            return wrong("a mapping")
+        hints = typing.get_type_hints(tp)
+        for key, value in raw.items():
+            if key in hints:
+                found = type_error(value, hints[key], f"{prefix}.{key}" if prefix else key)
+                if found:
+                    return found
+        return None
+    if origin in (typing.Union, types.UnionType):
+        if raw is None and type(None) in args:
+            return None
+        errors = [type_error(raw, a, prefix) for a in args if a is not type(None)]
+        return None if any(e is None for e in errors) else errors[0]
+    if origin is list:
+        if not isinstance(raw, list):
+            return wrong("a list")
+        return next((e for i, x in enumerate(raw)
+                     if (e := type_error(x, args[0] if args else object, f"{prefix}[{i}]"))),
+                    None)
+    if origin is dict:
+        if not isinstance(raw, dict):
+            return wrong("a mapping")
+        return next((e for k, v in raw.items()
+                     if (e := type_error(v, args[1] if len(args) > 1 else object,
+                                         f"{prefix}.{k}"))), None)
+    checks = {bool: (lambda v: isinstance(v, bool), "true or false"),
+              int: (lambda v: isinstance(v, int) and not isinstance(v, bool), "an integer"),
+              float: (lambda v: isinstance(v, int | float) and not isinstance(v, bool),
+                      "a number"),
+              str: (lambda v: isinstance(v, str), "a string")}
+    if tp in checks and not checks[tp][0](raw):
+        return wrong(checks[tp][1])
+    return None

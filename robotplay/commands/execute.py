@@ -88,7 +88,28 @@ def load_model(model_dir: str | Path):
             robot = store.get_meta("robot", "sim")
     except (StoreError, PlayError) as e:
         raise UserError(str(e)) from None
+    why = mismatch(task, ecm, trained)
+    if why:
+        raise UserError(f"{model_dir}: the stored task {task.name!r} does not match the "
+                        f"learned model: {why}")
     return task, cfg, ecm, trained, robot
+
+
+def mismatch(task, ecm, trained) -> str | None:
+    """Why a stored task cannot be the one its ECM and classifiers were learned for."""
+    states = list(task.state_names)
+    if ecm.skill != task.complex_skill:
+        return f"the ECM is of complex skill {ecm.skill!r}, the task's is {task.complex_skill!r}"
+    if sorted(ecm.sensing_actions) != sorted(task.sensing):
+        return (f"the ECM senses with {list(ecm.sensing_actions)}, the task with "
+                f"{list(task.sensing)}")
+    for action in ecm.sensing_actions:
+        if sorted(ecm.states(action)) != sorted(states):
+            return f"the ECM's {action} states are {list(ecm.states(action))}, not {states}"
+    for action, t in trained.items():
+        if sorted(t.classes) != sorted(states):
+            return f"the {action} classifier predicts {list(t.classes)}, not {states}"
+    return None
 
 
 def run(args) -> int:
@@ -108,7 +129,14 @@ def run(args) -> int:
         from learning.hierarchy import HierarchyFactory
         from robotplay.hierarchy import goal_factory, load_subskills
 
-        subs = load_subskills(task, Path(args.model).resolve().parent)
+        root = Path(args.model).resolve().parent
+        subs = load_subskills(task, root)
+        missing = [g for g in task.grasps if not (root / g).is_dir()]
+        lost = [c for c in ecm.complex_children if c not in subs]
+        if lost:
+            raise UserError(f"--model {args.model}: its learned grasp(s) {lost} are not beside "
+                            f"it (expected the grasp tasks' folders {missing} in {root}: copy "
+                            f"the whole hierarchy folder)")
         factory = HierarchyFactory(goal_factory(robot, task, subs), subs)
     if args.repeat != 1:
         if not 1 <= args.repeat <= 10000:

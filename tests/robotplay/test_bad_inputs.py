@@ -14,6 +14,7 @@ import pytest
 from robotplay.cli import main
 
 TASKS = Path(__file__).resolve().parents[2] / "tasks"
+HIERARCHY = Path(__file__).resolve().parents[2] / "benchmarks" / "results" / "hierarchy"
 FAKE = ["--robot", "fake", "--quiet"]
 PLAY = ["play", *FAKE, "--samples-per-state", "4", "--rollouts", "6"]
 
@@ -33,6 +34,9 @@ FILES = {  # name -> content (bytes or str), written into the case's folder
     "juggle.yaml": _book_task(**{"complex_skill: book_grasp": "complex_skill: juggle"}),
     "lick.yaml": _book_task(**{"[slide, poke, press]": "[slide, lick, press]"}),
     "unknown_key.yaml": _book_task(**{"name: book_grasp": "name: book_grasp\ncolour: red"}),
+    "sensing_str.yaml": _book_task(**{"sensing: [slide, poke, press]": "sensing: slide"}),
+    "width_str.yaml": _book_task(**{"width: [0.12, 0.22]": "width: wide"}),
+    "width_item.yaml": _book_task(**{"width: [0.12, 0.22]": "width: [wide, 0.22]"}),
     "hinit.yaml": "h_init: lots\n",
     "unknown_field.yaml": "learning_rate: 3\n",
     "list.yaml": "- 1\n- 2\n",
@@ -110,6 +114,19 @@ CASES = [
                               "--out", "{d}/s"], "--workers 0"),
     ("report: not a session", ["report", "{d}/empty"], "no summary.json"),
     ("report: no folder", ["report", "{d}/nope"], "no such folder"),
+    ("task: a string for a list", [*PLAY, "--task", "{d}/sensing_str.yaml", "--out", "{d}/s"],
+     "sensing = 'slide': expected a list"),
+    ("task: a word for a range", [*PLAY, "--task", "{d}/width_str.yaml", "--out", "{d}/s"],
+     "world.ranges.width = 'wide': expected a list"),
+    ("task: a word in a range", [*PLAY, "--task", "{d}/width_item.yaml", "--out", "{d}/s"],
+     "world.ranges.width[0] = 'wide': expected a number"),
+    ("execute: a store whose task was swapped", ["execute", "--robot", "fake", "--model",
+                                                 "{d}/swapped"], "does not match"),
+    ("execute: a placement without its grasps", ["execute", "--robot", "fake", "--model",
+                                                 "{d}/lonely/drop_into_box"],
+     "copy the whole hierarchy folder"),
+    ("resume with another task", [*PLAY, "--resume", "--task", "box_place", "--out",
+                                  "{d}/book"], "learns another task"),
     ("converge: unknown agent", ["converge", "--agent", "lazy", "--out", "{d}/s"],
      "unknown agent 'lazy'"),
     ("database-from another task's store", [*PLAY, "--database-from", "{d}/box", "--out",
@@ -130,11 +147,28 @@ def _tree(d: Path) -> dict[str, str]:
             for p in sorted(d.rglob("*")) if p.is_file()}
 
 
+@pytest.fixture(scope="module")
+def book_store(tmp_path_factory):
+    d = tmp_path_factory.mktemp("book") / "book"
+    assert main([*PLAY, "--no-record", "--out", str(d)]) == 0
+    return d
+
+
 @pytest.fixture
-def case_dir(tmp_path, box_store):
+def case_dir(tmp_path, box_store, book_store):
     import shutil
 
+    from robotplay.store import ExperimentStore
+
     shutil.copytree(box_store, tmp_path / "box")
+    shutil.copytree(book_store, tmp_path / "book")
+    shutil.copytree(book_store, tmp_path / "swapped")
+    with ExperimentStore.open(tmp_path / "swapped") as store:  # a box task beside book ECM
+        with ExperimentStore.open(tmp_path / "box") as box:
+            store.set_meta("task", box.get_meta("task"))
+    (tmp_path / "lonely").mkdir()  # a placement model copied without its grasp folders
+    shutil.copytree(HIERARCHY / "drop_into_box", tmp_path / "lonely" / "drop_into_box",
+                    ignore=shutil.ignore_patterns("*.png", "*.html"))
     for name, content in FILES.items():
         p = tmp_path / name
         p.parent.mkdir(parents=True, exist_ok=True)
@@ -171,6 +205,20 @@ RACE = textwrap.dedent("""
                    "--rollouts", "30", "--no-record", "--fake-options", '{"delay": 0.02}',
                    "--out", sys.argv[1]]))
 """)
+
+
+def test_resume_accepts_the_stored_task_given_again_as_a_file(tmp_path):
+    task = tmp_path / "mine.yaml"
+    task.write_text((TASKS / "book_grasp.yaml").read_text())
+    args = [*PLAY, "--no-record", "--task", str(task), "--out", str(tmp_path / "s")]
+    assert main(args) == 0
+    assert main([*args, "--resume", "--rollouts", "8"]) == 0
+    from robotplay.store import ExperimentStore
+
+    with ExperimentStore.open(tmp_path / "s") as store:
+        assert store.n_rollouts() == 8
+        assert store.get_meta("history")[0] | {"at": None} == {
+            "change": "rollouts", "from": 6, "to": 8, "rollouts_done": 6, "at": None}
 
 
 def test_two_processes_on_one_folder_exactly_one_runs(tmp_path):
