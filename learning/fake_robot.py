@@ -12,12 +12,15 @@ seeded by the factory's seed.
 
 ``FakeRobotFactory(task, diverge_rollouts=(3,))`` makes the complex skill of roll-out 3
 report a diverged simulation; ``delay`` sleeps per skill (for crash tests); ``without``
-removes skills (an incomplete skill library).
+removes skills (an incomplete skill library); ``crash_rollout`` with ``crash_once`` (a marker
+file's path) kills, once, the process that builds that roll-out's robot (a worker's death).
 """
 
 from __future__ import annotations
 
 import dataclasses as dc
+import os
+import signal
 import time
 from pathlib import Path
 
@@ -53,6 +56,8 @@ class FakeRobotFactory:
     noise: float = 0.15
     without: tuple[str, ...] = ()  # skills this robot lacks (an incomplete library)
     subtasks: tuple = ()  # the grasp tasks of a placement (their skills and fake models)
+    crash_rollout: int = -1  # roll-out whose worker is killed (SIGKILL), once ...
+    crash_once: str = ""  # ... as recorded by this marker file
 
     def available_skills(self) -> set[str]:
         """The task's skills that the skill library has (as the simulated robot's: a name
@@ -72,6 +77,11 @@ class FakeRobotFactory:
 
     def __call__(self, seed: np.random.SeedSequence, record: bool = False) -> FakeRobot:
         rollout = is_rollout_seed(seed)
+        if rollout is not None and rollout == self.crash_rollout and self.crash_once:
+            marker = Path(self.crash_once)
+            if not marker.exists():
+                marker.write_text(f"{os.getpid()}\n")
+                os.kill(os.getpid(), signal.SIGKILL)
         return FakeRobot(self, np.random.default_rng(seed), record,
                          diverge=rollout is not None and rollout in self.diverge_rollouts)
 

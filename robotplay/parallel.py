@@ -126,7 +126,9 @@ def init_ray(address: str, workers: int = 1):
 def _run_ray(fn: Callable, args: Sequence[tuple], workers: int, address: str,
              done: Callable[[int, object], None]) -> None:
     ray = init_ray(address, workers)
-    remote = ray.remote(num_cpus=1, max_retries=0)(fn)
+    # A task is a pure function of its arguments (seeds included) and its result is
+    # committed here, by the caller: a worker or node that dies mid-task is retried.
+    remote = ray.remote(num_cpus=1, max_retries=3)(fn)
     pending = {remote.remote(*a): i for i, a in enumerate(args)}
     while pending:
         finished, _ = ray.wait(list(pending), num_returns=1)
