@@ -110,6 +110,7 @@ def init_ray(address: str, workers: int = 1):
         return ray
     opts = {"include_dashboard": False, "log_to_driver": False, "configure_logging": False}
     if address == "local":
+        _local_ray_on_loopback()
         ray.init(num_cpus=workers, **opts)
         return ray
     try:
@@ -119,8 +120,17 @@ def init_ray(address: str, workers: int = 1):
             raise RayUnavailable(f"cannot reach the Ray cluster at {address!r}: {e}") from None
         print(f"ray: no running cluster found, starting a local instance with {workers} "
               f"CPU(s)", file=sys.stderr)
+        _local_ray_on_loopback()
         ray.init(num_cpus=workers, **opts)
     return ray
+
+
+def _local_ray_on_loopback() -> None:
+    """A local Ray instance on 127.0.0.1 only. On Linux Ray otherwise replaces the loopback
+    address by the machine's network address (so that other nodes could join); this
+    setting, read by Ray and the processes it starts, keeps a single-node instance on
+    loopback (it also refuses other nodes, which a local instance never has)."""
+    os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"
 
 
 def _run_ray(fn: Callable, args: Sequence[tuple], workers: int, address: str,
