@@ -142,3 +142,42 @@ def test_a_ray_worker_killed_mid_batch_is_retried(reference, tmp_path):
     assert marker.is_file()  # a worker did die in roll-out 7 ...
     assert int(marker.read_text()) != os.getpid()
     _same_as(reference, out)  # ... and the retried task gave the same roll-out
+
+
+@pytest.fixture
+def two_node_cluster():
+    """A Ray cluster of two nodes (a head and a worker node, each its own raylet with one
+    CPU) on 127.0.0.1, as Ray's own cluster_utils makes it for testing."""
+    pytest.importorskip("ray")
+    from ray.cluster_utils import Cluster
+
+    cluster = Cluster(initialize_head=True, head_node_args={
+        "num_cpus": 1, "node_ip_address": "127.0.0.1", "include_dashboard": False})
+    worker = cluster.add_node(num_cpus=1, node_ip_address="127.0.0.1")
+    yield cluster, worker
+    from robotplay.parallel import shutdown_ray
+
+    shutdown_ray()
+    cluster.shutdown()
+
+
+def test_a_two_node_cluster_losing_its_worker_node_mid_batch_loses_no_rollout(
+        reference, tmp_path, two_node_cluster):
+    import threading
+
+    cluster, worker = two_node_cluster
+    out = tmp_path / "cluster"
+    killed = threading.Event()
+
+    def kill_the_worker_node():  # once roll-outs are under way: both nodes run a batch
+        while _counts(out)[2] < 8:
+            time.sleep(0.01)
+        cluster.remove_node(worker, allow_graceful=False)
+        killed.set()
+
+    threading.Thread(target=kill_the_worker_node, daemon=True).start()
+    slow = '{"delay": 0.05}'  # a roll-out takes ~0.2 s, so the kill lands inside a batch
+    assert main(_argv(out, "--ray", cluster.address, "--fake-options", slow)) == 0
+    assert killed.is_set()
+    assert not worker.any_processes_alive()  # the worker node (its raylet, workers) is gone
+    _same_as(reference, out)  # ... and no roll-out was lost or changed
