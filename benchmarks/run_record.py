@@ -5,6 +5,7 @@ headline list of the run.json it replaces."""
 
 from __future__ import annotations
 
+import inspect
 import json
 import os
 import platform
@@ -42,7 +43,7 @@ def record_run(result: str | Path, wall_seconds: float, argv: list[str] | None =
     folder = result if result.is_dir() else result.parent
     path = folder / "run.json"
     old = json.loads(path.read_text()) if path.is_file() else {}
-    script = Path(sys.argv[0]).resolve()
+    script = Path(inspect.stack()[1].filename).resolve()  # the benchmark that calls this
     script = script.relative_to(ROOT) if script.is_relative_to(ROOT) else script.name
     args = sys.argv[1:] if argv is None else argv
     doc = {"benchmark": folder.name, "script": str(script),

@@ -53,6 +53,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    from robotplay.folder_lock import release_all
+
     try:
         return int(args._run(args) or 0)
     except UserError as e:
@@ -61,6 +63,8 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
+    finally:
+        release_all()  # the experiment folders this command took
 
 
 if __name__ == "__main__":

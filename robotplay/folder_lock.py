@@ -1,6 +1,7 @@
 """One process per experiment folder: an exclusive ``flock`` on ``DIR/.robotplay.lock``,
-held for the life of the process and released by the operating system when it ends, even
-on ``kill -9``. A second process on the same folder is refused before it writes anything."""
+held until the command ends (:func:`release_all`) or the process does: the operating system
+releases it even on ``kill -9``. A second process on the same folder is refused before it
+writes anything."""
 
 from __future__ import annotations
 
@@ -45,3 +46,9 @@ def unlock_folder(d: str | Path) -> None:
     fd = _held.pop(Path(d).resolve(), None)
     if fd is not None:
         os.close(fd)
+
+
+def release_all() -> None:
+    """Release every folder this process holds (the end of a command)."""
+    for d in list(_held):
+        unlock_folder(d)
