@@ -121,21 +121,23 @@ def _database_figures(d: Path) -> str:
                     "profiles of the database, per state.")
 
 
+def _recording(d: Path, rel: str, label: str, frames: bool) -> str:
+    """A link to the recording ``d/rel`` with its still frame (taken if missing)."""
+    html = d / rel
+    png = html.with_suffix(".png")
+    if frames and not png.is_file():
+        still_frame(html, png)
+    frame = str(Path(rel).with_suffix(".png"))
+    pic = (f'<br><a href="{escape(rel)}"><img src="{escape(frame)}" '
+           f'alt="still frame of {escape(html.name)}" width="400"></a>'
+           if png.is_file() else "")
+    return f'<div class="fig"><a href="{escape(rel)}">{escape(label)}</a>{pic}</div>'
+
+
 def _recordings(d: Path, recordings: dict, frames: bool) -> str:
-    rows = []
-    for which in ("first", "last"):
-        rec = recordings.get(which)
-        if not rec or not (d / rec["path"]).is_file():
-            continue
-        html = d / rec["path"]
-        png = html.with_suffix(".png")
-        if frames and not png.is_file():
-            still_frame(html, png)
-        pic = (f'<br><a href="{escape(html.name)}"><img src="{escape(png.name)}" '
-               f'alt="still frame of {escape(html.name)}" width="400"></a>'
-               if png.is_file() else "")
-        rows.append(f'<div class="fig"><a href="{escape(html.name)}">{which} roll-out '
-                    f"({rec['rollout']})</a>{pic}</div>")
+    rows = [_recording(d, rec["path"], f"{which} roll-out ({rec['rollout']})", frames)
+            for which in ("first", "last")
+            if (rec := recordings.get(which)) and (d / rec["path"]).is_file()]
     if not rows:
         return "<p>(no recordings in this folder)</p>"
     return ("<p>Standalone MeshCat recordings: open them in a browser "
@@ -246,4 +248,14 @@ def _hierarchy(d: Path, frames: bool) -> list[str]:
                           "learned mapping"]),
             "<h2>Hierarchy</h2>", _figures(d, ["hierarchy.png"], "Drawn as the paper's "
                                             "Fig. 6: edge width is the probability that the "
-                                            "placement chooses that grasp.")]
+                                            "placement chooses that grasp."),
+            *_extra_recordings(d, frames)]
+
+
+def _extra_recordings(d: Path, frames: bool) -> list[str]:
+    """Recordings kept in ``d/recordings/`` (e.g. ``robotplay execute --record``)."""
+    pages = sorted((d / "recordings").glob("*.html"))
+    if not pages:
+        return []
+    return ["<h2>Recordings</h2>",
+            *(_recording(d, f"recordings/{h.name}", h.stem, frames) for h in pages)]
