@@ -39,6 +39,12 @@ def _rollouts(d: Path) -> int:
         return 0
 
 
+def _timeless(row: dict) -> dict:
+    """A roll-out's record without its wall times (the only fields a runner may change)."""
+    return {**row, "wall_seconds": 0,
+            "steps": [{**st, "wall_seconds": 0} for st in row.get("steps", [])]}
+
+
 def main(argv=None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--task", default="book_grasp_nominal")
@@ -64,11 +70,10 @@ def main(argv=None) -> dict:
                "--seed", str(a.seed), "--workers", "2", "--no-record", "--quiet"]
     walls = {}
     pool = work / "pool"
-    if not (pool / "summary.json").is_file():
-        t = time.perf_counter()
+    if not (pool / "summary.json").is_file():  # a finished pool run is reused
         assert cli([*session, *(["--resume"] if pool.exists() else []), "--out",
                     str(pool)]) == 0
-        walls["pool"] = round(time.perf_counter() - t, 1)
+    walls["pool"] = json.loads((pool / "summary.json").read_text())["wall_seconds"]["total"]
     cluster = Cluster(initialize_head=True, head_node_args={
         "num_cpus": 1, "node_ip_address": "127.0.0.1", "include_dashboard": False})
     worker = cluster.add_node(num_cpus=1, node_ip_address="127.0.0.1")
@@ -88,10 +93,10 @@ def main(argv=None) -> dict:
     finally:
         shutdown_ray()
         cluster.shutdown()
-    walls["cluster"] = round(time.perf_counter() - t, 1)
+    walls["cluster"] = json.loads((out / "summary.json").read_text())["wall_seconds"]["total"]
+    walls["cluster_with_startup"] = round(time.perf_counter() - t, 1)
     with ExperimentStore.open(pool) as p, ExperimentStore.open(out) as c:
-        rows_p = [{**r.meta(), "wall_seconds": 0} for r in p.rollouts()]
-        rows_c = [{**r.meta(), "wall_seconds": 0} for r in c.rollouts()]
+        rows_p, rows_c = ([_timeless(r.meta()) for r in s.rollouts()] for s in (p, c))
         same = {"counts": p.counts() == c.counts(), "rollouts": rows_p == rows_c,
                 "ecm": p.ecm_json() == c.ecm_json(), "samples": p.sample_keys() ==
                 c.sample_keys()}

@@ -47,6 +47,7 @@ SECTIONS = [
     ("station_rtf", "Station real-time factor"),
     ("skills", "Per-skill cost"),
     ("batching", "Batched roll-outs"),
+    ("ray_cluster", "A two-node Ray cluster losing its worker node"),
     ("mmr", "MMR vs a grid-searched SVC"),
     ("convergence", "Convergence study (the paper's Fig. 5)"),
 ]
