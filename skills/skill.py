@@ -13,6 +13,7 @@ from pathlib import Path
 from pydrake.common.yaml import yaml_load_typed
 
 from skills.phases import GUARD_SIGNALS, HAND_POSTURES, Phase, Program, condition_error
+from tasks.typed_yaml import resolve_extends
 
 KINDS = ("sensing", "preparatory", "complex")
 FRAMES = ("world", "object", "object_axes", "item", "start", "start_object")
@@ -155,7 +156,8 @@ def load_skill(path: str | Path) -> Skill:
     if not path.is_file():
         raise FileNotFoundError(f"skill file not found: {path}")
     try:
-        skill = yaml_load_typed(schema=Skill, filename=str(path), defaults=Skill(name="_"))
+        text = resolve_extends(path)
+        skill = yaml_load_typed(schema=Skill, data=text, defaults=Skill(name="_"))
     except (RuntimeError, ValueError, TypeError) as e:
         raise ValueError(f"{path}: {e}") from None
     if skill.name == "_":

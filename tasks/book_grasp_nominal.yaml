@@ -1,60 +1,14 @@
 # book_grasp on the books it was first tuned and measured on (thickness 2-4 cm, width
 # 15-19 cm, length 21-26 cm, mass 0.35-0.8 kg; tasks/book_grasp.yaml before its ranges
 # were widened to 1.2-5 cm, 12-22 x 18-30 cm, 0.15-1.2 kg); the same skills, states and
-# learning. On these books the width/length cue of the slide is unambiguous
-# (the sensing is more accurate), so the 10-minute demo (robotplay demo) plays this
-# variant of book_grasp; results measured before the widening used these ranges.
-# The paper's book grasp (Hangl et al. 2016, §V-A): the tabletop grasp is taught for the
-# binding facing the robot; the robot learns which sensing action tells the book's
-# orientation and which preparatory skill turns each orientation into that one.
+# learning (`extends`: every key not given here is book_grasp's). On these books the
+# width/length cue of the slide is unambiguous, so the demo (robotplay demo) plays this
+# variant; results measured before the widening used these ranges.
+extends: book_grasp
 name: book_grasp_nominal
-description: >-
-  Tabletop grasp of a randomised book: brace with the left hand, roll the right hand's
-  fingertips under the binding, tip the book up against the left hand and pinch it.
 world:
-  object: book
-  # models.book.BookRanges fields: (lo, hi), uniform; small paperbacks to hardcovers
   ranges:
     width: [0.15, 0.19]
     length: [0.21, 0.26]
     thickness: [0.02, 0.04]
-    cover_thickness: [0.0015, 0.003]
-    overhang: [0.003, 0.005]
-    spine_radius_fraction: [0.7, 1.0]
     mass: [0.35, 0.8]
-    mu_cover: [0.35, 0.6]
-    mu_pages: [0.25, 0.4]
-    mu_spine: [0.35, 0.6]
-  placement: {x: 0.58, y: 0.0, position_noise_m: 0.01, yaw_noise_deg: 5.0}
-# Which edge faces the robot. The order is the one rotate_90 (+90 deg of yaw) walks.
-states:
-  - {name: binding, yaw_deg: 0, description: the spine faces the robot}
-  - {name: top, yaw_deg: 90, description: the head faces the robot}
-  - {name: open, yaw_deg: 180, description: the fore-edge faces the robot}
-  - {name: bottom, yaw_deg: 270, description: the tail faces the robot}
-robot_preparation: rotate_90
-sensing: [slide, poke, press]
-preparatory: [rotate_90, rotate_180, rotate_270, flip, nothing]
-complex_skill: book_grasp
-requires_grasp: false
-produces_grasp: true
-reward:
-  measure: held_weight
-  held: {arm: right, min_force_N: 1.5, max_force_N: 25.0, min_lift_m: 0.03,
-         hold_seconds: 1.0, min_fraction: 0.9}
-# On the robot (paper §V-A): alpha 15; lambda +1000 / -30, gamma 0 as in the simulations.
-learning: {alpha: 15.0, cv_folds: 5, h_init: 200.0, gamma: 0.0, reward_success: 1000.0,
-           reward_failure: -30.0, threshold: 0.9, window: 20}
-# The physics-free stand-in (--robot fake): rotations permute the edges, flip leaves the
-# book upside down (the grasp then fails), slide tells all four edges apart, poke only
-# long from short edges, press nothing.
-fake:
-  transitions:
-    rotate_90: {binding: top, top: open, open: bottom, bottom: binding}
-    rotate_180: {binding: open, top: bottom, open: binding, bottom: top}
-    rotate_270: {binding: bottom, top: binding, open: top, bottom: open}
-    flip: {binding: upside_down, top: upside_down, open: upside_down, bottom: upside_down}
-  sensing: {slide: [0, 1, 2, 3], poke: [0, 1, 0, 1], press: [0, 0, 0, 0]}
-  success_states: [binding]
-  failure: 0.02
-  grips: {binding: spine}  # it holds the book by the binding (skill hierarchies)

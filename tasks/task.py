@@ -355,8 +355,9 @@ def _load(where: str, **source) -> Task:
 
 
 def _read_yaml_text(path: Path) -> str:
-    """The text of a task file, checked to be UTF-8 YAML (errors name the file and line)."""
-    import yaml
+    """The text of a task file, checked to be UTF-8 YAML (errors name the file and line),
+    with its ``extends`` resolved."""
+    from tasks.typed_yaml import resolve_extends
 
     try:
         text = path.read_text(encoding="utf-8")
@@ -372,7 +373,10 @@ def _read_yaml_text(path: Path) -> str:
         at = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
         problem = getattr(e, "problem", None) or str(e).splitlines()[0]
         raise TaskError(f"{path}: YAML syntax error{at}: {problem}") from None
-    return text
+    try:
+        return resolve_extends(path, text)
+    except (ValueError, yaml.YAMLError) as e:
+        raise TaskError(str(e)) from None
 
 
 def task_names() -> list[str]:
@@ -382,7 +386,8 @@ def task_names() -> list[str]:
 
 @cache
 def _shipped(name: str) -> Task:
-    return _load(str(TASKS_DIR / f"{name}.yaml"), filename=str(TASKS_DIR / f"{name}.yaml"))
+    path = TASKS_DIR / f"{name}.yaml"
+    return _load(str(path), data=_read_yaml_text(path))
 
 
 def load_task(name_or_path: str | Path) -> Task:

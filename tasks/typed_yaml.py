@@ -1,8 +1,11 @@
 """Typed YAML loading with errors that name the offending field (scenarios and tasks).
 
 Drake's ``yaml_load_typed`` rejects unknown keys by name but reports a value of the wrong
-type only by the conversion that failed; :func:`explain` finds the field.
+type only by the conversion that failed; :func:`explain` and :func:`type_error` find the
+field. :func:`resolve_extends` lets a file be a variant of another (``extends: NAME``).
 """
+
+from pathlib import Path
 
 import yaml
 
@@ -90,3 +93,31 @@ def type_error(raw, tp, prefix: str = "") -> str | None:
     if tp in checks and not checks[tp][0](raw):
         return wrong(checks[tp][1])
     return None
+
+
+def _merge(base: dict, over: dict) -> dict:
+    """``over`` on top of ``base``: mappings merge key by key, anything else replaces."""
+    out = dict(base)
+    for key, value in over.items():
+        out[key] = _merge(out[key], value) if isinstance(value, dict) and \
+            isinstance(out.get(key), dict) else value
+    return out
+
+
+def resolve_extends(path: Path, text: str | None = None, seen: tuple = ()) -> str:
+    """The YAML text of ``path`` with its ``extends: NAME`` resolved: the file
+    ``NAME.yaml`` beside it (itself resolved), overridden key by key by this file's keys.
+    A file without ``extends`` comes back as it is. Errors name the file."""
+    path = Path(path)
+    text = path.read_text() if text is None else text
+    raw = yaml.safe_load(text)
+    if not isinstance(raw, dict) or "extends" not in raw:
+        return text
+    name = raw.pop("extends")
+    base = path.with_name(f"{name}.yaml")
+    if not isinstance(name, str) or not base.is_file():
+        raise ValueError(f"{path}: extends = {name!r}: no {base.name} beside it")
+    if base.resolve() in seen or base.resolve() == path.resolve():
+        raise ValueError(f"{path}: extends = {name!r}: a cycle")
+    merged = _merge(yaml.safe_load(resolve_extends(base, seen=(*seen, path.resolve()))), raw)
+    return yaml.safe_dump(merged, sort_keys=False)
