@@ -150,13 +150,37 @@ def validate_skill(s: Skill) -> Skill:
     return s
 
 
+STIFFNESS = Path(__file__).with_name("stiffness.yaml")  # the named stiffness profiles
+
+
+def named_stiffness(text: str, where: Path) -> str:
+    """``text`` with every phase's ``stiffness: NAME`` replaced by the profile's vector
+    (skills/stiffness.yaml); text without names comes back as it is."""
+    import yaml
+
+    raw = yaml.safe_load(text)
+    phases = raw.get("phases") or [] if isinstance(raw, dict) else []
+    targets = [t for ph in phases if isinstance(ph, dict)
+               for t in (ph.get("arms") or {}).values() if isinstance(t, dict)]
+    named = [t for t in targets if isinstance(t.get("stiffness"), str)]
+    if not named:
+        return text
+    profiles = yaml.safe_load(STIFFNESS.read_text())
+    for t in named:
+        if t["stiffness"] not in profiles:
+            raise ValueError(f"{where}: stiffness {t['stiffness']!r}: no such profile "
+                             f"(known: {', '.join(profiles)})")
+        t["stiffness"] = list(profiles[t["stiffness"]])
+    return yaml.safe_dump(raw, sort_keys=False)
+
+
 def load_skill(path: str | Path) -> Skill:
     """Read a skill YAML file; errors name the file and the problem."""
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"skill file not found: {path}")
     try:
-        text = resolve_extends(path)
+        text = named_stiffness(resolve_extends(path), path)
         skill = yaml_load_typed(schema=Skill, data=text, defaults=Skill(name="_"))
     except (RuntimeError, ValueError, TypeError) as e:
         raise ValueError(f"{path}: {e}") from None

@@ -56,9 +56,9 @@ phases:
 - name: approach
   duration: 0.8
   arms:
-    left: {xyz: [0.20, 0.0, 0.08], hand: flat, stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {xyz: [0.20, 0.0, 0.08], hand: flat, stiffness: stiff}
     right: {xyz: [-0.20, 0.0, 0.06], hand_deg: [0, 0, 0, 60, 60, 0, 0],
-            stiffness: [60, 60, 60, 1500, 1500, 1500]}
+            stiffness: stiff}
 - name: lower
   duration: 0.8
   arms:
@@ -83,34 +83,34 @@ phases:
 - name: press_edge
   duration: 0.6
   arms:
-    right: {frame: start_object, xyz: [0, 0, -0.002], stiffness: [60, 60, 60, 0, 1500, 1500],
+    right: {frame: start_object, xyz: [0, 0, -0.002], stiffness: free_x,
             wrench: [0, 0, 0, 15, 0, 0]}
 # ---- 1. roll in place: curl fingers 1, 3 while the wrist sinks (tip height constant) ----------
 - name: roll_1
   duration: 0.6
   arms:
     right: {frame: start_object, xyz: [0, 0, -0.005], hand_deg: [0, 10, 10, 60, 60, 10, 10],
-            stiffness: [60, 60, 60, 0, 1500, 1500], wrench: [0, 0, 0, 15, 0, 0]}
+            stiffness: free_x, wrench: [0, 0, 0, 15, 0, 0]}
 - name: roll_2
   duration: 0.6
   arms:
     right: {frame: start_object, xyz: [0, 0, -0.013], hand_deg: [0, 20, 20, 60, 60, 20, 20],
-            stiffness: [60, 60, 60, 0, 1500, 1500], wrench: [0, 0, 0, 15, 0, 0]}
+            stiffness: free_x, wrench: [0, 0, 0, 15, 0, 0]}
 - name: roll_3
   duration: 0.6
   arms:
     right: {frame: start_object, xyz: [0, 0, -0.022], hand_deg: [0, 30, 30, 60, 60, 30, 30],
-            stiffness: [60, 60, 60, 0, 1500, 1500], wrench: [0, 0, 0, 15, 0, 0]}
+            stiffness: free_x, wrench: [0, 0, 0, 15, 0, 0]}
 - name: roll_4
   duration: 0.6
   arms:
     right: {frame: start_object, xyz: [0, 0, -0.027], hand_deg: [0, 40, 40, 60, 60, 40, 40],
-            stiffness: [60, 60, 60, 0, 1500, 1500], wrench: [0, 0, 0, 15, 0, 0]}
+            stiffness: free_x, wrench: [0, 0, 0, 15, 0, 0]}
 - name: roll_5
   duration: 0.4
   arms:
     right: {frame: start_object, xyz: [0, 0, -0.015], hand_deg: [0, 45, 45, 60, 60, 45, 45],
-            stiffness: [60, 60, 60, 0, 1500, 1500], wrench: [0, 0, 0, 15, 0, 0]}
+            stiffness: free_x, wrench: [0, 0, 0, 15, 0, 0]}
 # A guard that fires at once: the target snaps to the measured pose (x was force-controlled).
 - name: resync_1
   duration: 0.1
@@ -120,7 +120,7 @@ phases:
 - name: stiffen_1
   duration: 0.3
   arms:
-    right: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start_object, xyz: [0, 0, 0], stiffness: stiff}
 # ---- 2. hook (curl further, wrist still) and scoop (push in along the bottom face) -------------
 - name: hook
   duration: 1.2
@@ -139,7 +139,7 @@ phases:
 - name: stiffen_2
   duration: 0.3
   arms:
-    right: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start_object, xyz: [0, 0, 0], stiffness: stiff}
 # ---- 3. retract test: pin the far side, pull the fingers back 12 mm --------------------------------
 - name: unbrace
   duration: 0.4
@@ -156,7 +156,7 @@ phases:
 - name: pin
   duration: 0.6
   arms:
-    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 0],
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: free_z,
            wrench: [0, 0, 0, 0, 0, -8]}
 - name: retract
   duration: 0.6
@@ -174,7 +174,7 @@ phases:
 - name: unpin
   duration: 0.5
   arms:
-    left: {frame: start_object, xyz: [0, 0, 0.05], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {frame: start_object, xyz: [0, 0, 0.05], stiffness: stiff}
 # One thickness beyond the far edge (3.5 cm - 3.5 cm from the pin) and 0.3 lengths along it.
 - name: to_backstop
   duration: 0.7
@@ -232,7 +232,7 @@ phases:
 - name: back_off
   duration: 0.6
   arms:
-    right: {frame: start_object, xyz: [-0.05, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start_object, xyz: [-0.05, 0, 0], stiffness: stiff}
 - name: leave_backstop
   duration: 0.5
   arms:
@@ -266,7 +266,7 @@ phases:
 - name: clear_spine
   duration: 0.4
   arms:
-    right: {frame: start_object, xyz: [0, 0, 0.02], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start_object, xyz: [0, 0, 0.02], stiffness: stiff}
 - name: straddle
   duration: 0.6
   arms:

@@ -31,7 +31,7 @@ phases:
 - name: lift
   duration: 1.0
   arms:
-    right: {frame: start, xyz: [0, 0, 0.135], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start, xyz: [0, 0, 0.135], stiffness: stiff}
 - name: carry
   duration: 2.0
   arms:
@@ -52,7 +52,7 @@ phases:
 - name: withdraw
   duration: 1.0
   arms:
-    right: {frame: start, xyz: [0, 0, 0.18], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start, xyz: [0, 0, 0.18], stiffness: stiff}
 - name: hold
   duration: 1.0
   log: true

@@ -27,8 +27,8 @@ phases:
 - name: approach
   duration: 1.2
   arms:
-    left: {xyz: [0.069, 0.203, 0.06], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [0, -85, -30, -85, -30, 0, 0]}
-    right: {xyz: [0.069, -0.203, 0.06], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [0, 0, 0, -85, -30, -85, -30]}
+    left: {xyz: [0.069, 0.203, 0.06], rpy: [0, 180, 0], stiffness: stiff, hand_deg: [0, -85, -30, -85, -30, 0, 0]}
+    right: {xyz: [0.069, -0.203, 0.06], rpy: [0, 180, 0], stiffness: stiff, hand_deg: [0, 0, 0, -85, -30, -85, -30]}
 - name: lower
   duration: 0.6
   arms:
@@ -37,13 +37,13 @@ phases:
 - name: squeeze
   duration: 1.0
   arms:
-    left: {xyz: [0.069, 0.083, 0.014], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
-    right: {xyz: [0.069, -0.083, 0.014], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+    left: {xyz: [0.069, 0.083, 0.014], rpy: [0, 180, 0], stiffness: free_y, wrench: [0, 0, 0, 0, -14, 0]}
+    right: {xyz: [0.069, -0.083, 0.014], rpy: [0, 180, 0], stiffness: free_y, wrench: [0, 0, 0, 0, 14, 0]}
 - name: lift
   duration: 3.0
   arms:
-    left: {xyz: [0.069, 0.083, 0.22], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
-    right: {xyz: [0.069, -0.083, 0.22], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+    left: {xyz: [0.069, 0.083, 0.22], rpy: [0, 180, 0], stiffness: free_y, wrench: [0, 0, 0, 0, -14, 0]}
+    right: {xyz: [0.069, -0.083, 0.22], rpy: [0, 180, 0], stiffness: free_y, wrench: [0, 0, 0, 0, 14, 0]}
 - name: hold_up
   duration: 0.3
   arms:
@@ -52,19 +52,19 @@ phases:
 - name: set_down
   duration: 3.0
   arms:
-    left: {xyz: [0.069, 0.083, 0.0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
-    right: {xyz: [0.069, -0.083, 0.0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+    left: {xyz: [0.069, 0.083, 0.0], rpy: [0, 180, 0], stiffness: free_y, wrench: [0, 0, 0, 0, -14, 0]}
+    right: {xyz: [0.069, -0.083, 0.0], rpy: [0, 180, 0], stiffness: free_y, wrench: [0, 0, 0, 0, 14, 0]}
   guard: {arm: left, axis: 2, above: -0.4}
 - name: tip_over
   duration: 1.5
   arms:
-    left: {frame: start, xyz: [-0.15, 0, -0.03], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
-    right: {frame: start, xyz: [-0.15, 0, -0.03], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+    left: {frame: start, xyz: [-0.15, 0, -0.03], stiffness: free_y, wrench: [0, 0, 0, 0, -14, 0]}
+    right: {frame: start, xyz: [-0.15, 0, -0.03], stiffness: free_y, wrench: [0, 0, 0, 0, 14, 0]}
 - name: release
   duration: 0.5
   arms:
-    left: {frame: start, xyz: [0, 0.1, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
-    right: {frame: start, xyz: [0, -0.1, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {frame: start, xyz: [0, 0.1, 0], stiffness: stiff}
+    right: {frame: start, xyz: [0, -0.1, 0], stiffness: stiff}
 - name: settle
   duration: 0.6
   arms:
@@ -95,8 +95,8 @@ phases:
   duration: 1.0
   reobserve: true
   arms:
-    left: {xyz: [0.019, 0.203, 0.08], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
-    right: {xyz: [0.019, -0.203, 0.08], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {xyz: [0.019, 0.203, 0.08], rpy: [0, 180, 0], stiffness: stiff}
+    right: {xyz: [0.019, -0.203, 0.08], rpy: [0, 180, 0], stiffness: stiff}
 - name: touch_l
   duration: 1.5
   arms:
@@ -112,8 +112,8 @@ phases:
 - name: up2
   duration: 0.3
   arms:
-    left: {frame: start, xyz: [0, 0, 0.003], stiffness: [60, 60, 60, 1500, 1500, 1500]}
-    right: {frame: start, xyz: [0, 0, 0.003], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {frame: start, xyz: [0, 0, 0.003], stiffness: stiff}
+    right: {frame: start, xyz: [0, 0, 0.003], stiffness: stiff}
 - name: squeeze2
   duration: 1.0
   arms:
@@ -122,8 +122,8 @@ phases:
 - name: drag
   duration: 1.8
   arms:
-    left: {frame: world, xyz: [0.599, 0.088, 0.764], rpy: [0, 180, 0], stiffness: [60, 60, 60, 400, 400, 1500]}
-    right: {frame: world, xyz: [0.599, -0.088, 0.764], rpy: [0, 180, 0], stiffness: [60, 60, 60, 400, 400, 1500]}
+    left: {frame: world, xyz: [0.599, 0.088, 0.764], rpy: [0, 180, 0], stiffness: soft_xy}
+    right: {frame: world, xyz: [0.599, -0.088, 0.764], rpy: [0, 180, 0], stiffness: soft_xy}
 - name: release2
   duration: 0.6
   arms:
@@ -132,8 +132,8 @@ phases:
 - name: lift2
   duration: 0.4
   arms:
-    left: {frame: world, xyz: [0.599, 0.203, 0.81], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
-    right: {frame: world, xyz: [0.599, -0.203, 0.81], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {frame: world, xyz: [0.599, 0.203, 0.81], rpy: [0, 180, 0], stiffness: stiff}
+    right: {frame: world, xyz: [0.599, -0.203, 0.81], rpy: [0, 180, 0], stiffness: stiff}
 - name: park
   duration: 1.0
   arms:

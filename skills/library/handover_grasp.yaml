@@ -138,8 +138,8 @@ phases:
   duration: 1.2
   reobserve: true
   arms:
-    left: {xyz: [0.019, 0.007, 0.06], anchor: [0, 1, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [0, 0, 0, -85, -30, -85, -30]}
-    right: {xyz: [0.019, -0.073, 0.06], anchor: [0, -1, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [0, 0, 0, -85, -30, -85, -30]}
+    left: {xyz: [0.019, 0.007, 0.06], anchor: [0, 1, 0], rpy: [0, 180, 0], stiffness: stiff, hand_deg: [0, 0, 0, -85, -30, -85, -30]}
+    right: {xyz: [0.019, -0.073, 0.06], anchor: [0, -1, 0], rpy: [0, 180, 0], stiffness: stiff, hand_deg: [0, 0, 0, -85, -30, -85, -30]}
 - name: probe_lower
   duration: 0.6
   arms:
@@ -148,8 +148,8 @@ phases:
 - name: probe_touch
   duration: 1.0
   arms:
-    left: {xyz: [0.019, 0.017, 0.0125], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0]}
-    right: {xyz: [0.019, -0.083, 0.0125], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 5, 0]}
+    left: {xyz: [0.019, 0.017, 0.0125], rpy: [0, 180, 0], stiffness: free_y, wrench: [0, 0, 0, 0, -5, 0]}
+    right: {xyz: [0.019, -0.083, 0.0125], rpy: [0, 180, 0], stiffness: free_y, wrench: [0, 0, 0, 0, 5, 0]}
 - name: probe_sync_left
   duration: 0.1
   arms:
@@ -165,8 +165,8 @@ phases:
 - name: probe_off
   duration: 0.3
   arms:
-    left: {frame: start_object, xyz: [0, 0.003, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
-    right: {frame: start_object, xyz: [0, -0.003, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {frame: start_object, xyz: [0, 0.003, 0], stiffness: stiff}
+    right: {frame: start_object, xyz: [0, -0.003, 0], stiffness: stiff}
 - name: probe_up
   duration: 0.6
   arms:
@@ -198,8 +198,8 @@ phases:
 - name: probe_lift
   duration: 0.5
   arms:
-    left: {frame: start, xyz: [0, 0, 0.08], stiffness: [60, 60, 60, 1500, 1500, 1500]}
-    right: {frame: start, xyz: [0, 0, 0.08], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {frame: start, xyz: [0, 0, 0.08], stiffness: stiff}
+    right: {frame: start, xyz: [0, 0, 0.08], stiffness: stiff}
 - {name: turn, include: rotate_90, when: 'uneven:0.001'}
 - {name: turn_again, include: rotate_90, when: 'short_turn:12'}
 # ---- 0b. after a turn: square the book to the robot's axes (the twirl may stop short) ----------
@@ -208,8 +208,8 @@ phases:
   reobserve: true
   when: 'uneven:0.001'
   arms:
-    left: {xyz: [0.019, 0.203, 0.06], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [90, -85, -30, -85, -30, 0, 0]}
-    right: {xyz: [0.019, -0.203, 0.06], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [90, 0, 0, -85, -30, -85, -30]}
+    left: {xyz: [0.019, 0.203, 0.06], rpy: [0, 180, 0], stiffness: stiff, hand_deg: [90, -85, -30, -85, -30, 0, 0]}
+    right: {xyz: [0.019, -0.203, 0.06], rpy: [0, 180, 0], stiffness: stiff, hand_deg: [90, 0, 0, -85, -30, -85, -30]}
 - name: square_lower
   duration: 0.4
   when: 'uneven:0.001'
@@ -220,8 +220,8 @@ phases:
   duration: 1.0
   when: 'uneven:0.001'
   arms:
-    left: {xyz: [0.019, 0.088, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0], stiffness: [60, 60, 60, 400, 400, 1500]}
-    right: {xyz: [0.019, -0.088, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0], stiffness: [60, 60, 60, 400, 400, 1500]}
+    left: {xyz: [0.019, 0.088, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0], stiffness: soft_xy}
+    right: {xyz: [0.019, -0.088, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0], stiffness: soft_xy}
 - name: square_twirl
   duration: 1.5
   when: 'uneven:0.001'
@@ -244,15 +244,15 @@ phases:
   duration: 0.4
   when: 'uneven:0.001'
   arms:
-    left: {frame: object_axes, xyz: [0.019, 0.203, 0.06], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
-    right: {frame: object_axes, xyz: [0.019, -0.203, 0.06], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {frame: object_axes, xyz: [0.019, 0.203, 0.06], rpy: [0, 180, 0], stiffness: stiff}
+    right: {frame: object_axes, xyz: [0.019, -0.203, 0.06], rpy: [0, 180, 0], stiffness: stiff}
 # ---- 1. squeeze near the far edge and lift: the book hangs from the tips ------------------------
 - name: approach
   duration: 1.2
   reobserve: true
   arms:
-    left: {xyz: [-0.015, 0.137, 0.06], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [0, 0, 0, -85, -30, -85, -30]}
-    right: {xyz: [-0.015, -0.203, 0.06], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [0, 0, 0, -85, -30, -85, -30]}
+    left: {xyz: [-0.015, 0.137, 0.06], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: stiff, hand_deg: [0, 0, 0, -85, -30, -85, -30]}
+    right: {xyz: [-0.015, -0.203, 0.06], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: stiff, hand_deg: [0, 0, 0, -85, -30, -85, -30]}
 - name: lower
   duration: 0.6
   arms:
@@ -261,13 +261,13 @@ phases:
 - name: squeeze
   duration: 1.0
   arms:
-    left: {xyz: [-0.015, 0.017, -0.006], per_thickness: [0, 0, 0.4], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
-    right: {xyz: [-0.015, -0.083, -0.006], per_thickness: [0, 0, 0.4], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+    left: {xyz: [-0.015, 0.017, -0.006], per_thickness: [0, 0, 0.4], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: free_y, wrench: [0, 0, 0, 0, -14, 0]}
+    right: {xyz: [-0.015, -0.083, -0.006], per_thickness: [0, 0, 0.4], anchor: [1, 0, 0], rpy: [0, 180, 0], stiffness: free_y, wrench: [0, 0, 0, 0, 14, 0]}
 - name: lift_weigh
   duration: 0.6
   arms:
-    left: {frame: start, xyz: [0, 0, 0.03], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
-    right: {frame: start, xyz: [0, 0, 0.03], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+    left: {frame: start, xyz: [0, 0, 0.03], stiffness: free_y, wrench: [0, 0, 0, 0, -14, 0]}
+    right: {frame: start, xyz: [0, 0, 0.03], stiffness: free_y, wrench: [0, 0, 0, 0, 14, 0]}
 - name: weigh
   duration: 0.4
   measure: true
@@ -277,8 +277,8 @@ phases:
 - name: lift
   duration: 2.6
   arms:
-    left: {frame: start, xyz: [0, 0, 0.24], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0], wrench_per_load: [0, 0, 0, 0, -1.4, 0]}
-    right: {frame: start, xyz: [0, 0, 0.24], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 5, 0], wrench_per_load: [0, 0, 0, 0, 1.4, 0]}
+    left: {frame: start, xyz: [0, 0, 0.24], stiffness: free_y, wrench: [0, 0, 0, 0, -5, 0], wrench_per_load: [0, 0, 0, 0, -1.4, 0]}
+    right: {frame: start, xyz: [0, 0, 0.24], stiffness: free_y, wrench: [0, 0, 0, 0, 5, 0], wrench_per_load: [0, 0, 0, 0, 1.4, 0]}
 - name: hang
   duration: 1.0
   measure: true
@@ -288,27 +288,27 @@ phases:
 - name: tip_up
   duration: 1.5
   arms:
-    left: {frame: start, xyz: [0, 0, 0], rpy: [0, -25, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0], wrench_per_load: [0, 0, 0, 0, -0.9, 0]}
-    right: {frame: start, xyz: [0, 0, 0], rpy: [0, -25, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 5, 0], wrench_per_load: [0, 0, 0, 0, 0.9, 0]}
+    left: {frame: start, xyz: [0, 0, 0], rpy: [0, -25, 0], stiffness: free_y, wrench: [0, 0, 0, 0, -5, 0], wrench_per_load: [0, 0, 0, 0, -0.9, 0]}
+    right: {frame: start, xyz: [0, 0, 0], rpy: [0, -25, 0], stiffness: free_y, wrench: [0, 0, 0, 0, 5, 0], wrench_per_load: [0, 0, 0, 0, 0.9, 0]}
   guard: {signal: tilt, above: 78.0}
 # ---- 1c. books under 2.5 cm: the left hand grips the head-top corner while the book hangs --------
 - name: air_yaw
   duration: 1.0
   when: thinner:0.025
   arms:
-    left: {frame: start_object, xyz: [-0.0303, -0.0109, 0], rpy: [0, 0, 50], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -12, 0], wrench_per_load: [0, 0, 0, 0, -1, 0]}
-    right: {frame: start, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 12, 0], wrench_per_load: [0, 0, 0, 0, 1, 0]}
+    left: {frame: start_object, xyz: [-0.0303, -0.0109, 0], rpy: [0, 0, 50], stiffness: free_y, wrench: [0, 0, 0, 0, -12, 0], wrench_per_load: [0, 0, 0, 0, -1, 0]}
+    right: {frame: start, xyz: [0, 0, 0], stiffness: free_y, wrench: [0, 0, 0, 0, 12, 0], wrench_per_load: [0, 0, 0, 0, 1, 0]}
 - name: air_fingers_down
   duration: 0.8
   when: thinner:0.025
   arms:
-    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -12, 0], wrench_per_load: [0, 0, 0, 0, -1, 0], hand_deg: [15, 0, 0, -20, 0, -20, 0]}
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: free_y, wrench: [0, 0, 0, 0, -12, 0], wrench_per_load: [0, 0, 0, 0, -1, 0], hand_deg: [15, 0, 0, -20, 0, -20, 0]}
     right: {hold: true}
 - name: air_grip
   duration: 2.0
   when: thinner:0.025
   arms:
-    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -12, 0], wrench_per_load: [0, 0, 0, 0, -1, 0], hand_deg: [15, 0, 0, 10, 10, 10, 10]}
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: free_y, wrench: [0, 0, 0, 0, -12, 0], wrench_per_load: [0, 0, 0, 0, -1, 0], hand_deg: [15, 0, 0, 10, 10, 10, 10]}
     right: {hold: true}
 - name: air_resync
   duration: 0.1
@@ -322,8 +322,8 @@ phases:
   duration: 3.0
   when: thinner:0.025
   arms:
-    left: {frame: start, xyz: [0, 0, -0.27], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
-    right: {frame: start, xyz: [0, 0, -0.27], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+    left: {frame: start, xyz: [0, 0, -0.27], stiffness: free_y, wrench: [0, 0, 0, 0, -14, 0]}
+    right: {frame: start, xyz: [0, 0, -0.27], stiffness: free_y, wrench: [0, 0, 0, 0, 14, 0]}
   guard: {arm: right, axis: 2, above: -0.4}
 - name: set_down_resync_l
   duration: 0.1
@@ -337,21 +337,21 @@ phases:
   duration: 1.0
   when: thinner:0.025
   arms:
-    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0], hand_deg: [15, 0, 0, 25, 10, 25, 10]}
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: free_y, wrench: [0, 0, 0, 0, -14, 0], hand_deg: [15, 0, 0, 25, 10, 25, 10]}
     right: {hold: true}
 - name: set_down_near
   duration: 2.0
   when: thicker:0.025
   arms:
-    left: {frame: start_object, xyz: [0, 0, -0.28], per_depth: [0, 0, 1.0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
-    right: {frame: start_object, xyz: [0, 0, -0.28], per_depth: [0, 0, 1.0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+    left: {frame: start_object, xyz: [0, 0, -0.28], per_depth: [0, 0, 1.0], stiffness: free_y, wrench: [0, 0, 0, 0, -14, 0]}
+    right: {frame: start_object, xyz: [0, 0, -0.28], per_depth: [0, 0, 1.0], stiffness: free_y, wrench: [0, 0, 0, 0, 14, 0]}
   guard: {arm: left, axis: 2, above: -0.4}
 - name: set_down
   duration: 4.0
   when: thicker:0.025
   arms:
-    left: {frame: start, xyz: [0, 0, -0.08], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -14, 0]}
-    right: {frame: start, xyz: [0, 0, -0.08], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 14, 0]}
+    left: {frame: start, xyz: [0, 0, -0.08], stiffness: free_y, wrench: [0, 0, 0, 0, -14, 0]}
+    right: {frame: start, xyz: [0, 0, -0.08], stiffness: free_y, wrench: [0, 0, 0, 0, 14, 0]}
   guard: {arm: left, axis: 2, above: -0.4}
 - name: settle
   duration: 0.5
@@ -397,8 +397,8 @@ phases:
   duration: 0.5
   when: thicker:0.025
   arms:
-    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0]}
-    right: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, 5, 0]}
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: free_y, wrench: [0, 0, 0, 0, -5, 0]}
+    right: {frame: start_object, xyz: [0, 0, 0], stiffness: free_y, wrench: [0, 0, 0, 0, 5, 0]}
 - name: resync_r0
   duration: 0.1
   when: thicker:0.025
@@ -410,24 +410,24 @@ phases:
   duration: 0.3
   when: thicker:0.025
   arms:
-    right: {frame: start_object, xyz: [0, 0.002, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start_object, xyz: [0, 0.002, 0], stiffness: stiff}
 - name: left_yaw
   duration: 1.0
   when: thicker:0.025
   arms:
-    left: {frame: start_object, xyz: [-0.0224, -0.0049, 0], rpy: [0, 0, 35], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0]}
+    left: {frame: start_object, xyz: [-0.0224, -0.0049, 0], rpy: [0, 0, 35], stiffness: free_y, wrench: [0, 0, 0, 0, -5, 0]}
     right: {hold: true}
 - name: fingers_down
   duration: 0.8
   when: thicker:0.025
   arms:
-    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0], hand_deg: [0, 0, 0, -20, 0, -20, 0]}
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: free_y, wrench: [0, 0, 0, 0, -5, 0], hand_deg: [0, 0, 0, -20, 0, -20, 0]}
     right: {hold: true}
 - name: left_grip
   duration: 1.0
   when: thicker:0.025
   arms:
-    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500], wrench: [0, 0, 0, 0, -5, 0], hand_deg: [0, 0, 0, 25, 10, 25, 10]}
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: free_y, wrench: [0, 0, 0, 0, -5, 0], hand_deg: [0, 0, 0, 25, 10, 25, 10]}
     right: {hold: true}
 - name: resync_lg
   duration: 0.1
@@ -458,8 +458,8 @@ phases:
 - name: springs
   duration: 0.3
   arms:
-    left: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
-    right: {frame: start_object, xyz: [0, 0.001, 0], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {frame: start_object, xyz: [0, 0, 0], stiffness: stiff}
+    right: {frame: start_object, xyz: [0, 0.001, 0], stiffness: stiff}
 - name: right_out
   duration: 0.8
   arms:
@@ -486,7 +486,7 @@ phases:
 - name: close
   duration: 1.0
   arms:
-    right: {frame: start_object, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [0, 30, 30, 30, 30, 30, 30]}
+    right: {frame: start_object, xyz: [0, 0, 0], stiffness: stiff, hand_deg: [0, 30, 30, 30, 30, 30, 30]}
 - name: left_release
   duration: 0.6
   arms:

@@ -43,7 +43,7 @@ phases:
 - name: lift
   duration: 0.6
   arms:
-    right: {frame: start, xyz: [0, 0, 0.03], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start, xyz: [0, 0, 0.03], stiffness: stiff}
 - name: carry
   duration: 2.0
   arms:
@@ -56,7 +56,7 @@ phases:
 - name: hover
   duration: 0.4
   arms:
-    right: {frame: start, xyz: [0, 0, 0.005], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start, xyz: [0, 0, 0.005], stiffness: stiff}
 - name: square
   duration: 3.0
   arms:
@@ -78,7 +78,7 @@ phases:
 - name: withdraw
   duration: 1.0
   arms:
-    right: {frame: start, xyz: [0, 0, 0.12], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start, xyz: [0, 0, 0.12], stiffness: stiff}
 - name: retreat
   duration: 0.8
   arms:

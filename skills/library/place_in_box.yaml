@@ -19,9 +19,9 @@ phases:
 - name: approach
   duration: 1.5
   arms:
-    left: {xyz: [0.05, 0.25, 0.16], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {xyz: [0.05, 0.25, 0.16], stiffness: stiff}
     right: {frame: item, xyz: [-0.0045, 0, 0.12], hand: open,
-            stiffness: [60, 60, 60, 1500, 1500, 1500]}
+            stiffness: stiff}
 - name: descend
   duration: 1.2
   arms:
@@ -51,7 +51,7 @@ phases:
 - name: retreat
   duration: 1.0
   arms:
-    right: {frame: start, xyz: [0, 0, 0.12], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start, xyz: [0, 0, 0.12], stiffness: stiff}
 - name: hold
   duration: 0.8
   log: true

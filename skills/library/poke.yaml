@@ -8,8 +8,8 @@ phases:
 - name: approach
   duration: 1.2
   arms:
-    left: {xyz: [0.05, 0.25, 0.16], hand: closed, stiffness: [60, 60, 60, 1500, 1500, 1500]}
-    right: {xyz: [-0.0381, 0.0, 0.08], hand: point, stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {xyz: [0.05, 0.25, 0.16], hand: closed, stiffness: stiff}
+    right: {xyz: [-0.0381, 0.0, 0.08], hand: point, stiffness: stiff}
 - name: descend
   duration: 2.5
   arms:
@@ -19,9 +19,9 @@ phases:
   duration: 1.2
   log: true
   arms:
-    right: {frame: start, xyz: [0.0, 0.0, 0.0], stiffness: [60, 60, 60, 1500, 1500, 0],
+    right: {frame: start, xyz: [0.0, 0.0, 0.0], stiffness: free_z,
             wrench: [0, 0, 0, 0, 0, -3.0]}
 - name: retreat
   duration: 0.6
   arms:
-    right: {xyz: [-0.0381, 0.0, 0.08], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {xyz: [-0.0381, 0.0, 0.08], stiffness: stiff}

@@ -15,9 +15,9 @@ phases:
 - name: approach
   duration: 1.2
   arms:
-    left: {xyz: [-0.0381, 0.17, 0.08], hand: point, stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {xyz: [-0.0381, 0.17, 0.08], hand: point, stiffness: stiff}
     right: {xyz: [-0.0381, -0.17, 0.08], hand: point,
-            stiffness: [60, 60, 60, 1500, 1500, 1500]}
+            stiffness: stiff}
 - name: lower
   duration: 0.4
   arms:
@@ -36,8 +36,8 @@ phases:
 - name: up  # the tip centre 7 cm higher: above any top (the guard left it 2 cm up)
   duration: 0.4
   arms:
-    left: {frame: start, xyz: [0, 0.002, 0.07], stiffness: [60, 60, 60, 1500, 1500, 1500]}
-    right: {frame: start, xyz: [0, -0.002, 0.07], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {frame: start, xyz: [0, 0.002, 0.07], stiffness: stiff}
+    right: {frame: start, xyz: [0, -0.002, 0.07], stiffness: stiff}
 - name: over  # tip centre 8 mm inside the side it touched (12 mm radius + 8 mm)
   duration: 0.3
   arms:
@@ -56,8 +56,8 @@ phases:
 - name: lift
   duration: 0.3
   arms:
-    left: {frame: start, xyz: [0, 0, 0.02], stiffness: [60, 60, 60, 1500, 1500, 1500]}
-    right: {frame: start, xyz: [0, 0, 0.02], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {frame: start, xyz: [0, 0, 0.02], stiffness: stiff}
+    right: {frame: start, xyz: [0, 0, 0.02], stiffness: stiff}
 - name: out
   duration: 0.4
   arms:
@@ -82,12 +82,12 @@ phases:
   duration: 1.2
   log: true
   arms:
-    left: {frame: start, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500],
+    left: {frame: start, xyz: [0, 0, 0], stiffness: free_y,
            wrench: [0, 0, 0, 0, -3.0, 0]}
-    right: {frame: start, xyz: [0, 0, 0], stiffness: [60, 60, 60, 1500, 0, 1500],
+    right: {frame: start, xyz: [0, 0, 0], stiffness: free_y,
             wrench: [0, 0, 0, 0, 3.0, 0]}
 - name: release
   duration: 0.6
   arms:
-    left: {frame: start, xyz: [0, 0.05, 0.06], stiffness: [60, 60, 60, 1500, 1500, 1500]}
-    right: {frame: start, xyz: [0, -0.05, 0.06], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {frame: start, xyz: [0, 0.05, 0.06], stiffness: stiff}
+    right: {frame: start, xyz: [0, -0.05, 0.06], stiffness: stiff}

@@ -33,8 +33,8 @@ phases:
   duration: 1.0
   reobserve: true
   arms:
-    left: {xyz: [0.019, 0.203, 0.06], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [90, -85, -30, -85, -30, 0, 0]}
-    right: {xyz: [0.019, -0.203, 0.06], rpy: [0, 180, 0], stiffness: [60, 60, 60, 1500, 1500, 1500], hand_deg: [90, 0, 0, -85, -30, -85, -30]}
+    left: {xyz: [0.019, 0.203, 0.06], rpy: [0, 180, 0], stiffness: stiff, hand_deg: [90, -85, -30, -85, -30, 0, 0]}
+    right: {xyz: [0.019, -0.203, 0.06], rpy: [0, 180, 0], stiffness: stiff, hand_deg: [90, 0, 0, -85, -30, -85, -30]}
 - name: lower
   # tip centres 4 mm + half the thickness above the table (the 12 mm spheres rest on the table
   # for books under 1.6 cm), 14 mm for a 2 cm book
@@ -46,8 +46,8 @@ phases:
   # soft springs pull the tips onto the two edges
   duration: 1.0
   arms:
-    left: {xyz: [0.019, 0.088, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0], stiffness: [60, 60, 60, 400, 400, 1500]}
-    right: {xyz: [0.019, -0.088, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0], stiffness: [60, 60, 60, 400, 400, 1500]}
+    left: {xyz: [0.019, 0.088, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0], stiffness: soft_xy}
+    right: {xyz: [0.019, -0.088, 0.004], per_thickness: [0, 0, 0.5], rpy: [0, 180, 0], stiffness: soft_xy}
 - name: twirl
   # arcs of +96.5 deg about the book centre
   duration: 3.0
@@ -68,8 +68,8 @@ phases:
 - name: lift
   duration: 0.4
   arms:
-    left: {xyz: [-0.2038, -0.0041, 0.06], rpy: [0, 180, 96.5], stiffness: [60, 60, 60, 1500, 1500, 1500]}
-    right: {xyz: [0.1995, 0.0419, 0.06], rpy: [0, 180, 96.5], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {xyz: [-0.2038, -0.0041, 0.06], rpy: [0, 180, 96.5], stiffness: stiff}
+    right: {xyz: [0.1995, 0.0419, 0.06], rpy: [0, 180, 96.5], stiffness: stiff}
 - name: park
   duration: 0.6
   arms:

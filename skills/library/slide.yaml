@@ -15,12 +15,12 @@ phases:
 - name: approach
   duration: 1.2
   arms:
-    left: {xyz: [0.05, 0.06, 0.16], hand: closed, stiffness: [60, 60, 60, 1500, 1500, 1500]}
-    right: {xyz: [-0.21, -0.045, 0.06], hand: point, stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {xyz: [0.05, 0.06, 0.16], hand: closed, stiffness: stiff}
+    right: {xyz: [-0.21, -0.045, 0.06], hand: point, stiffness: stiff}
 - name: pin
   duration: 0.8
   arms:
-    left: {xyz: [0.05, 0.06, 0.02], stiffness: [60, 60, 60, 1500, 1500, 0],
+    left: {xyz: [0.05, 0.06, 0.02], stiffness: free_z,
            wrench: [0, 0, 0, 0, 0, -15]}
     right: {xyz: [-0.21, -0.045, 0.016]}
 - name: find_edge
@@ -31,7 +31,7 @@ phases:
 - name: back_up
   duration: 0.5
   arms:
-    right: {frame: start, xyz: [-0.015, 0.0, 0.045], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start, xyz: [-0.015, 0.0, 0.045], stiffness: stiff}
 - name: over_edge
   duration: 0.4
   arms:
@@ -44,7 +44,7 @@ phases:
 - name: lift
   duration: 0.3
   arms:
-    right: {frame: start, xyz: [0.0, 0.0, 0.012], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start, xyz: [0.0, 0.0, 0.012], stiffness: stiff}
 - name: out
   duration: 0.4
   arms:
@@ -70,9 +70,9 @@ phases:
 - name: retreat
   duration: 0.5
   arms:
-    right: {frame: start, xyz: [-0.05, 0.0, 0.05], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    right: {frame: start, xyz: [-0.05, 0.0, 0.05], stiffness: stiff}
 - name: release
   duration: 0.6
   arms:
-    left: {xyz: [0.05, 0.06, 0.16], stiffness: [60, 60, 60, 1500, 1500, 1500]}
+    left: {xyz: [0.05, 0.06, 0.16], stiffness: stiff}
     right: {xyz: [-0.21, -0.045, 0.12]}

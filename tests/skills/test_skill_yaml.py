@@ -156,3 +156,20 @@ def test_a_prelude_cycle_is_named(tmp_path, monkeypatch):
     monkeypatch.setattr(library, "_shipped", lambda: shipped)
     with pytest.raises(ValueError, match="prelude/include cycle a -> b -> a"):
         shipped["a"].program()
+
+
+def test_named_stiffness_profiles_stand_for_their_vectors(tmp_path):
+    import yaml
+
+    from skills.skill import STIFFNESS, load_skill
+
+    profiles = yaml.safe_load(STIFFNESS.read_text())
+    phase = "- name: hold\n  duration: 0.5\n  arms:\n    right: {{xyz: [0, 0, 0.1], stiffness: {}}}\n"
+    head = "name: {}\nkind: preparatory\nphases:\n"
+    for name, vector in profiles.items():
+        (tmp_path / "a.yaml").write_text(head.format("a") + phase.format(name))
+        (tmp_path / "b.yaml").write_text(head.format("a") + phase.format(vector))
+        assert load_skill(tmp_path / "a.yaml") == load_skill(tmp_path / "b.yaml")
+    (tmp_path / "c.yaml").write_text(head.format("c") + phase.format("squishy"))
+    with pytest.raises(ValueError, match="stiffness 'squishy': no such profile"):
+        load_skill(tmp_path / "c.yaml")
