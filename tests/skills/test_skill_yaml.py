@@ -164,7 +164,8 @@ def test_named_stiffness_profiles_stand_for_their_vectors(tmp_path):
     from skills.skill import STIFFNESS, load_skill
 
     profiles = yaml.safe_load(STIFFNESS.read_text())
-    phase = "- name: hold\n  duration: 0.5\n  arms:\n    right: {{xyz: [0, 0, 0.1], stiffness: {}}}\n"
+    phase = ("- name: hold\n  duration: 0.5\n  arms:\n"
+             "    right: {{xyz: [0, 0, 0.1], stiffness: {}}}\n")
     head = "name: {}\nkind: preparatory\nphases:\n"
     for name, vector in profiles.items():
         (tmp_path / "a.yaml").write_text(head.format("a") + phase.format(name))
