@@ -36,7 +36,7 @@ def plan(goals: list[str]) -> list:
 def load_subskills(task, root: Path) -> dict:
     """The finished grasp sessions under ``root`` of ``task``'s grasp tasks, as sub-skills."""
     from learning.hierarchy import SubSkill
-    from robotplay.commands.execute import load_model
+    from robotplay.model import load_model
 
     subs = {}
     for g in task.grasps:

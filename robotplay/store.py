@@ -388,3 +388,4 @@ def _with_defaults(task: dict) -> dict:
         return task_from_dict(task).to_dict() if task else task
     except TaskError:
         return task
+
