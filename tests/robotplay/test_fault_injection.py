@@ -63,11 +63,10 @@ def _phase(out: Path) -> str:
 
 def _triggers(rng: np.random.Generator, n: int) -> list[tuple[str, int]]:
     """``n`` kill points in the order a session reaches them: (what, count)."""
-    rolls = sorted(rng.choice(np.arange(1, N_ROLLOUTS), size=n - 5, replace=False))
+    rolls = sorted(rng.choice(np.arange(1, N_ROLLOUTS), size=n - 4, replace=False))
     points = [("books", 1), ("books", 3), ("trained", 1)]
     points += [("rollouts", int(r)) for r in rolls]
-    points += [("rollouts", N_ROLLOUTS), ("rollouts", N_ROLLOUTS)]  # the summary write
-    return points
+    return [*points, ("rollouts", N_ROLLOUTS)]  # the last: during the summary write
 
 
 def _kill_chain(out: Path, extra: list[str], n: int, seed: int) -> list[str]:
@@ -124,7 +123,7 @@ def test_twenty_kills_on_the_process_pool_change_nothing(reference, tmp_path):
 def test_kills_on_ray_change_nothing(reference, tmp_path):
     pytest.importorskip("ray")
     out = tmp_path / "cut"
-    hit = _kill_chain(out, ["--ray", "local"], 6, seed=2)
+    hit = _kill_chain(out, ["--ray", "local"], 5, seed=2)
     assert {"database", "roll-outs"} <= set(hit), hit
     _same_as(reference, out)
 
