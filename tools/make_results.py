@@ -25,6 +25,7 @@ OUT = ROOT / "docs" / "results.md"
 # Sections in reading order: (folder, title). A folder not listed here goes last.
 SECTIONS = [
     ("demo", "The demo (`make demo`)"),
+    ("seeds_demo", "The demo on several seeds"),
     ("play_book_paper_scale", "Paper-scale play session (50 books per state, 100 roll-outs)"),
     ("play_book_s10_r60_k2", "Play session on the book (10 books per state, 60 roll-outs)"),
     ("play_book_agents_s10_k1", "PS agent vs active learning (physical play)"),
