@@ -46,8 +46,7 @@ def still_frame(page: Path, png: Path, size: tuple[int, int] = (800, 600)) -> bo
                       page.resolve().as_uri()], profile)
     except (subprocess.SubprocessError, OSError):
         return False
-    finally:
-        shutil.rmtree(profile.parent / profile.name, ignore_errors=True)
+    finally:  # the profiles of every attempt
         for p in profile.parent.glob(f"{profile.name}*"):
             shutil.rmtree(p, ignore_errors=True)
     return png.is_file() and png.stat().st_size > 0

@@ -38,6 +38,7 @@ def build_summary(task, cfg, store, session_seconds: float | None = None) -> dic
     probs = {s: {p: round(v, 4) for p, v in
                  ecm.probabilities(dom, s, holding=not_holding(ecm)).items()}
              for s in ecm.states(dom)}
+    states = [r.measured_state for r in rolls]  # the experimenter's (evaluation only)
     perceived = [r for r in rolls if r.predicted_state is not None]
     failures: dict[str, int] = {}
     for r in rolls:
@@ -52,10 +53,8 @@ def build_summary(task, cfg, store, session_seconds: float | None = None) -> dic
         "success_last_20": float(np.mean(succ[-20:])) if succ else 0.0,
         "success_curve": [round(v, 4) for v in success_curve(succ, 20)],
         "successes": [int(s) for s in succ],
-        # the experimenter's state of every roll-out (evaluation only, never the learner's)
-        "states": [r.measured_state for r in rolls],
-        "success_by_state": success_by_state([r.measured_state for r in rolls], succ,
-                                             task.state_names),
+        "states": states,
+        "success_by_state": success_by_state(states, succ, task.state_names),
         "learned": store.get_meta("learned_at") is not None,
         "learned_at_rollout": store.get_meta("learned_at"),
         "dominant_sensing": dom,

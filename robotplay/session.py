@@ -140,25 +140,27 @@ def open_session(args, out: Path):
         if not (out / FILENAME).is_file():
             raise UserError(f"--resume: {out} holds no experiment store ({FILENAME})")
         store = ExperimentStore.open(out)  # a damaged store is refused before the lock
-        try:
+        try:  # every check before the lock and the first write
             task = store.task()
             if args.task and args.task != task.name and \
                     load_task_arg(args.task).to_dict() != task.to_dict():
                 raise UserError(f"--resume --task {args.task}: the stored session learns "
                                 f"another task ({task.name!r}, as stored with it); leave "
                                 f"--task out")
+            robot = store.get_meta("robot")
+            if robot != args.robot:
+                raise UserError(f"--resume: the run used --robot {robot}")
+            stored = store.config()
+            cfg = resolve_config(args, task, stored)
+            done = store.n_rollouts()
+            if cfg.rollouts < done:
+                raise UserError(f"--resume --rollouts {cfg.rollouts}: the store already "
+                                f"holds {done} roll-outs")
             take_folder(out)
         except UserError:
             store.close()
             raise
-        stored = store.config()
-        cfg = resolve_config(args, task, stored)
         if cfg.rollouts != stored["rollouts"]:
-            done = store.n_rollouts()
-            if cfg.rollouts < done:
-                store.close()
-                raise UserError(f"--resume --rollouts {cfg.rollouts}: the store already holds "
-                                f"{done} roll-outs")
             history = store.get_meta("history", []) or []
             history.append({"change": "rollouts", "from": stored["rollouts"],
                             "to": cfg.rollouts, "rollouts_done": done,
@@ -167,9 +169,6 @@ def open_session(args, out: Path):
             print(f"extending the session from {stored['rollouts']} to {cfg.rollouts} "
                   f"roll-outs ({done} done; recorded in the store's history)", flush=True)
         store.set_meta("config", cfg.to_dict())
-        robot = store.get_meta("robot")
-        if robot != args.robot:
-            raise UserError(f"--resume: the run used --robot {robot}")
         factory = make_factory(args.robot, task, store.get_meta("fake_options"))
     else:
         if (out / FILENAME).exists():
